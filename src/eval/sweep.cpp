@@ -16,6 +16,7 @@
 #include "sideslip/estimators/estimator_factory.hpp"
 #include "sideslip/eval/offset_calibration.hpp"
 #include "sideslip/eval/runner.hpp"
+#include "sideslip/eval/task_tree.hpp"
 #include "sideslip/io/maneuver_csv.hpp"
 #include "sideslip/io/vehicle_json.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
@@ -27,38 +28,6 @@
 
 namespace sideslip {
 namespace {
-
-// Calls fn(i) for i in [0, n) on `jobs` threads that take indices from a shared counter. The exception of
-// the lowest failing index is rethrown, whatever the thread timing.
-template <typename Fn>
-void parallel_for(std::size_t n, std::size_t jobs, Fn&& fn) {
-  std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
-  std::size_t error_index = n;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
-      try {
-        fn(i);
-      } catch (...) {
-        std::lock_guard lock(error_mutex);
-        if (i < error_index) {
-          error_index = i;
-          error = std::current_exception();
-        }
-      }
-    }
-  };
-  const std::size_t threads = std::max<std::size_t>(1, std::min(jobs, n));
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::jthread> pool;
-    pool.reserve(threads);
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-  }  // jthreads join here
-  if (error) std::rethrow_exception(error);
-}
 
 struct Scenario {
   std::size_t index = 0;
@@ -241,19 +210,29 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     s.truth = it->second;
     scenarios.emplace(index, std::move(s));
   }
-  // Simulated truths cost 10-30x a file read: start them first so that the short reads fill the tail of
-  // the pool instead of one long simulation running alone at the end (longest-first scheduling).
-  std::vector<std::size_t> truth_order(truths.size());
-  std::iota(truth_order.begin(), truth_order.end(), std::size_t{0});
-  std::stable_partition(truth_order.begin(), truth_order.end(),
+  // One task tree: the truths are the roots, and each truth's scenario summaries and runs depend on it.
+  // Simulated truths cost 10-30x a file read: they start first, so that the short reads and the runs of
+  // finished truths fill the pool while they run (longest first), instead of one simulation alone at the end.
+  std::vector<const Scenario*> scenario_list;
+  for (const auto& [index, s] : scenarios) scenario_list.push_back(&s);
+  TaskTree tree;
+  tree.root_order.resize(truths.size());
+  std::iota(tree.root_order.begin(), tree.root_order.end(), std::size_t{0});
+  std::stable_partition(tree.root_order.begin(), tree.root_order.end(),
                         [&](std::size_t i) { return truths[i].simulation.has_value(); });
-  parallel_for(truth_order.size(), options.jobs, [&](std::size_t k) { prepare_truth(truths[truth_order[k]]); });
-  for (const auto& [index, s] : scenarios) results.scenarios.push_back(summarise(s, truths[s.truth]));
+  tree.dependents.resize(truths.size());
+  for (std::size_t k = 0; k < scenario_list.size(); ++k) tree.dependents[scenario_list[k]->truth].push_back(k);
+  for (std::size_t slot = 0; slot < mine.size(); ++slot) {
+    const PlannedRun& p = plan[mine[slot]];
+    tree.dependents[scenarios.at(p.case_index * points + p.grid_point).truth].push_back(scenario_list.size() + slot);
+  }
+  tree.dependent_count = scenario_list.size() + mine.size();
 
+  results.scenarios.resize(scenario_list.size());
   results.runs.resize(mine.size());
   std::mutex progress_mutex;
   std::size_t done = 0;
-  parallel_for(mine.size(), options.jobs, [&](std::size_t slot) {
+  const auto run_one = [&](std::size_t slot) {
     const std::size_t i = mine[slot];
     const PlannedRun& p = plan[i];
     const Scenario& s = scenarios.at(p.case_index * points + p.grid_point);
@@ -282,7 +261,17 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
       std::lock_guard lock(progress_mutex);
       options.progress(++done, mine.size());
     }
-  });
+  };
+  run_task_tree(
+      tree, options.jobs, [&](std::size_t truth) { prepare_truth(truths[truth]); },
+      [&](std::size_t d) {
+        if (d < scenario_list.size()) {
+          const Scenario& s = *scenario_list[d];
+          results.scenarios[d] = summarise(s, truths[s.truth]);
+        } else {
+          run_one(d - scenario_list.size());
+        }
+      });
   return results;
 }
 
