@@ -61,9 +61,12 @@ void run_sweep_command(const SweepArgs& args) {
                options.jobs, path);
     return;
   }
+  const auto written_start = std::chrono::steady_clock::now();
   const std::vector<std::string> written = write_sweep_outputs(out, results, options.jobs);
-  fmt::print(stderr, "sweep: {} runs in {:.2f} s with {} jobs -> {}\n", results.runs.size(), wall_s,
-             options.jobs, fmt::join(written, ", "));
+  const double write_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - written_start).count();
+  fmt::print(stderr, "sweep: {} runs in {:.2f} s with {} jobs, outputs written in {:.2f} s -> {}\n",
+             results.runs.size(), wall_s, options.jobs, write_s, fmt::join(written, ", "));
 }
 
 }  // namespace

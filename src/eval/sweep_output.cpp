@@ -33,32 +33,34 @@ std::vector<std::string> write_sweep_outputs(const std::string& dir, const Sweep
   const std::array<std::string (*)(const SweepResults&), 3> formatters = {
       format_results_json, format_results_long_csv, format_tables_markdown};
   std::array<std::string, 3> contents;
-  std::array<std::exception_ptr, 3> errors;
-  {
-    std::vector<std::jthread> threads;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      auto format = [&, i] {
-        try {
-          contents[i] = formatters[i](results);
-        } catch (...) {
-          errors[i] = std::current_exception();
+  // Formatting, then writing (each file fsync'ed, 2-5 ms), run one thread per file when jobs > 1; every
+  // file is formatted before the first is written, so a formatting error leaves no new file behind.
+  const auto for_each_file = [&](auto&& task) {
+    std::array<std::exception_ptr, 3> errors;
+    {
+      std::vector<std::jthread> threads;
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        auto guarded = [&, i] {
+          try {
+            task(i);
+          } catch (...) {
+            errors[i] = std::current_exception();
+          }
+        };
+        if (jobs > 1) {
+          threads.emplace_back(guarded);
+        } else {
+          guarded();
         }
-      };
-      if (jobs > 1) {
-        threads.emplace_back(format);
-      } else {
-        format();
       }
-    }
-  }  // joined here
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+    }  // joined here
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+  };
+  for_each_file([&](std::size_t i) { contents[i] = formatters[i](results); });
   std::vector<std::string> written;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string path = (base / names[i]).string();
-    write_file_atomically(path, contents[i]);
-    written.push_back(path);
-  }
+  for (const std::string& name : names) written.push_back((base / name).string());
+  for_each_file([&](std::size_t i) { write_file_atomically(written[i], contents[i]); });
   return written;
 }
 
