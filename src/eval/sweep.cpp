@@ -3,14 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <numeric>
-#include <thread>
 
 #include "sideslip/error.hpp"
 #include "sideslip/estimators/estimator_factory.hpp"

@@ -3,8 +3,9 @@
 // fastest); run index i is its position. Each scenario's truth (a CSV file read once, or a simulator run
 // in memory) is prepared once and shared; each run draws its noise once (make_measurements with the
 // config's base seed and run index = its seed index, so replicate j of every case and grid point sees the
-// same random draws: common random numbers) and runs every estimator in lockstep on it. Threads take run
-// indices from a shared counter and store results by index: --jobs never changes a byte.
+// same random draws: common random numbers) and runs every estimator in lockstep on it. The work is one
+// task tree (task_tree.hpp): truths first, simulations before file reads, and a truth's summaries and runs
+// as soon as it is ready. Results are stored by index: --jobs never changes a byte.
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -30,7 +31,8 @@ struct SweepOptions {
 };
 
 // The runs of the shard, ordered by run index. Bad input (missing file, spin-out of a simulated case,
-// bad vehicle) is an InputError naming the case; the first error by run order is rethrown.
+// bad vehicle) is an InputError naming the case; a truth's error comes before any run's, and among
+// truths (or runs) the first by run order is rethrown.
 SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options);
 
 }  // namespace sideslip
