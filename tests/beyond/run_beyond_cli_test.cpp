@@ -1,60 +1,32 @@
 // End-to-end: `sideslip run` with the issue-8 options (--estimators, calibration, the real-log example
 // of the README, sprung-mass accelerometers), through the shell.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "support/cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kExe = SIDESLIP_EXE;
-const std::string kSource = SIDESLIP_SOURCE_DIR;
+using sideslip::testing::kSourceDir;
+using sideslip::testing::Outcome;
+using sideslip::testing::slurp;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class RunBeyond : public ::testing::Test {
+class RunBeyond : public sideslip::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sideslip_beyond_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  RunBeyond() : ScratchDirTest("beyond") {}
 
   // `sideslip ARGS` from the repository root (the README's commands are written for it).
   Outcome sideslip(const std::string& args) const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = "cd '" + kSource + "' && '" + kExe + "' " + args + " >'" + out.string() +
-                                "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+    return sideslip::testing::run_sideslip_shell(args, dir_, kSourceDir);
   }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-
-  fs::path dir_;
 };
 
 TEST_F(RunBeyond, EstimatorsFlagChoosesAndOrdersTheEstimatorsOverTheConfig) {
@@ -110,7 +82,7 @@ TEST_F(RunBeyond, TheReadmeRealLogExampleRunsAndFindsTheLoggersOffsets) {
 TEST_F(RunBeyond, TheReadmeShowsTheRealOutputOfTheRealLogExample) {
   // The README's block: the command line, then stderr (two lines) and the table, indented by 4.
   const std::string command = "run data/examples/vbox_dlc_high_mu.csv --config configs/examples/vbox.json";
-  const std::string readme = slurp(kSource + "/README.md");
+  const std::string readme = slurp(kSourceDir + "/README.md");
   const std::size_t at = readme.find("    $ ./build/sideslip " + command + "\n");
   ASSERT_NE(at, std::string::npos);
   std::istringstream lines(readme.substr(readme.find('\n', at) + 1));

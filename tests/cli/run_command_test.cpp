@@ -1,6 +1,5 @@
 // End-to-end: the real `sideslip` executable on the shipped files, through the shell.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -10,59 +9,28 @@
 #include <sstream>
 #include <string>
 
+#include "support/cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kExe = SIDESLIP_EXE;
-const std::string kSource = SIDESLIP_SOURCE_DIR;
-const std::string kVehicle = kSource + "/configs/vehicles/big_suv.json";
-const std::string kFile025 = kSource + "/tests/data/bicycle_sine_0p025.csv";
-const std::string kFile01 = kSource + "/tests/data/bicycle_sine_0p01.csv";
+using sideslip::testing::kExe;
+using sideslip::testing::kSourceDir;
+using sideslip::testing::Outcome;
+using sideslip::testing::slurp;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
+const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
+const std::string kFile025 = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
+const std::string kFile01 = kSourceDir + "/tests/data/bicycle_sine_0p01.csv";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class RunCommand : public ::testing::Test {
+class RunCommand : public sideslip::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / fmt_dir(info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  RunCommand() : ScratchDirTest("cli") {}
 
-  static std::string fmt_dir(const std::string& name) {
-    return "sideslip_cli_" + std::to_string(::getpid()) + "_" + name;
-  }
-
-  // Runs `sideslip ARGS` (a shell fragment) in `cwd`, capturing stdout, stderr and the exit code.
-  Outcome sideslip(const std::string& args, const std::string& cwd = "") const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    std::string command = "'" + kExe + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    if (!cwd.empty()) command = "cd '" + cwd + "' && " + command;
-    const int status = std::system(command.c_str());
-    Outcome o;
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    o.out = slurp(out);
-    o.err = slurp(err);
-    return o;
-  }
-
-  std::string write(const std::string& name, const std::string& content) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << content;
-    return p.string();
+  // Runs `sideslip ARGS` (a shell fragment) in `cwd` (this test's working directory when empty).
+  Outcome sideslip(const std::string& args, const fs::path& cwd = {}) const {
+    return sideslip::testing::run_sideslip_shell(args, dir_, cwd);
   }
 
   // A bad input: exit 2 and the message names the location.
@@ -72,8 +40,6 @@ class RunCommand : public ::testing::Test {
     EXPECT_NE(o.err.find(location), std::string::npos) << "expected '" << location << "' in: " << o.err;
     EXPECT_TRUE(o.out.empty()) << o.out;
   }
-
-  fs::path dir_;
 };
 
 const std::string kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
@@ -172,7 +138,7 @@ TEST_F(RunCommand, CsvFormatAndTraceFile) {
 }
 
 TEST_F(RunCommand, DefaultVehicleIsRelativeToTheCurrentDirectory) {
-  EXPECT_EQ(sideslip("run '" + kFile01 + "'", kSource).code, 0);
+  EXPECT_EQ(sideslip("run '" + kFile01 + "'", kSourceDir).code, 0);
   const Outcome o = sideslip("run '" + kFile01 + "'", dir_.string());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("configs/vehicles/big_suv.json: vehicle file not found"), std::string::npos) << o.err;
@@ -250,7 +216,7 @@ namespace {
 
 // The README's example must be what the tool prints: its table lines are compared with a real run.
 TEST(Readme, ExampleOutputIsTrue) {
-  std::ifstream in(kSource + "/README.md");
+  std::ifstream in(kSourceDir + "/README.md");
   std::string line, expected;
   bool in_example = false;
   while (std::getline(in, line)) {
@@ -265,7 +231,7 @@ TEST(Readme, ExampleOutputIsTrue) {
   }
   ASSERT_FALSE(expected.empty()) << "example not found in README.md";
   const fs::path out = fs::temp_directory_path() / ("sideslip_readme_" + std::to_string(::getpid()));
-  const std::string command = "cd '" + kSource + "' && '" + kExe +
+  const std::string command = "cd '" + kSourceDir + "' && '" + kExe +
                               "' run tests/data/bicycle_sine_0p025.csv >'" + out.string() + "' 2>/dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0);
   EXPECT_EQ(slurp(out), expected);

@@ -10,7 +10,7 @@
 #include <iterator>
 #include <thread>
 
-#include "hardening/cli_harness.hpp"
+#include "support/cli_runner.hpp"
 
 namespace sideslip::testing {
 namespace {
@@ -45,7 +45,7 @@ std::vector<std::string> leftovers(const fs::path& dir, const std::string& allow
 TEST(AtomicOutput, SigkillAtAnyMomentLeavesNoPartialTraceAndARerunCompletes) {
   const ScratchDir dir("sigkill");
   const std::string csv = (dir / "in.csv").string();
-  write_bytes(csv, ten_minute_csv());
+  write_file(csv, ten_minute_csv());
   const std::string trace = (dir / "trace.csv").string();
   const std::vector<std::string> args = {"run", csv, "--trace", trace};
 

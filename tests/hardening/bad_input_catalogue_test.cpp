@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "hardening/cli_harness.hpp"
+#include "support/cli_runner.hpp"
 
 namespace sideslip::testing {
 namespace {
@@ -32,7 +32,7 @@ struct BadInput {
 
 std::string file(const ScratchDir& dir, const std::string& name, const std::string& content) {
   const fs::path p = dir / name;
-  write_bytes(p, content);
+  write_file(p, content);
   return p.string();
 }
 
@@ -317,7 +317,7 @@ TEST(BadInputCatalogue, UnreadableFileNamesTheReason) {
     GTEST_SKIP() << "root reads a mode-000 file; the directory case covers unreadable input";
   const ScratchDir dir("unreadable");
   const fs::path csv = dir / "locked.csv";
-  write_bytes(csv, slurp(kGoodCsv));
+  write_file(csv, slurp(kGoodCsv));
   fs::permissions(csv, fs::perms::none);
   const Outcome o = run_sideslip(run_csv(csv.string()), dir.path());
   EXPECT_EQ(o.code, 2);

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "hardening/cli_harness.hpp"
+#include "support/cli_runner.hpp"
 
 namespace sideslip::testing {
 namespace {
@@ -19,7 +19,7 @@ TEST(FaultCounts, SamplesOutsideTheEnvelopeAreCountedAndSkipped) {
     const double yaw_rate_deg_s = (k >= 30 && k < 35) ? 2000.0 : 0.0;
     csv += std::to_string(0.04 * k) + ", 72, 0, " + std::to_string(yaw_rate_deg_s) + ", 0, 0, 0, 0\n";
   }
-  write_bytes(dir / "spikes.csv", csv);
+  write_file(dir / "spikes.csv", csv);
   for (const std::string noise : {"none", "paper"}) {
     const Outcome o = run_sideslip(
         {"run", (dir / "spikes.csv").string(), "--noise", noise, "--format", "json"}, dir.path());

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "hardening/cli_harness.hpp"
+#include "support/cli_runner.hpp"
 
 namespace sideslip::testing {
 namespace {
@@ -54,7 +54,7 @@ class LongLog : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new ScratchDir("long_log");
     csv_ = (*dir_ / "one_hour_100hz.csv").string();
-    write_bytes(csv_, one_hour_csv());
+    write_file(csv_, one_hour_csv());
     file_bytes_ = fs::file_size(csv_);
   }
   static void TearDownTestSuite() {
@@ -63,7 +63,7 @@ class LongLog : public ::testing::Test {
   }
   static std::string config(const std::string& name, const std::string& ids) {
     const fs::path p = *dir_ / name;
-    write_bytes(p, fmt::format(R"({{"estimators": {{"ids": [{}]}}}})", ids));
+    write_file(p, fmt::format(R"({{"estimators": {{"ids": [{}]}}}})", ids));
     return p.string();
   }
   static inline ScratchDir* dir_ = nullptr;
@@ -116,11 +116,11 @@ TEST_F(LongLog, SweepMemoryDoesNotGrowWithTheNumberOfSweepPoints) {
   if (kUnderAsan) GTEST_SKIP() << "RSS under AddressSanitizer says nothing about the program";
   const auto sweep = [&](const std::string& name, int seeds, const std::string& scales) {
     const fs::path config = *dir_ / (name + ".json");
-    write_bytes(config,
-                fmt::format(R"({{"name": "{}", "seeds": {}, "run": {{"sensors": {{"preset": "paper"}}}},
+    write_file(config,
+               fmt::format(R"({{"name": "{}", "seeds": {}, "run": {{"sensors": {{"preset": "paper"}}}},
       "cases": [{{"name": "hour", "file": "{}"}}], "grid": [{{"key": "noise_scale", "values": [{}]}}],
       "tables": [{{"title": "t", "rows": [{{"label": "hour", "case": "hour"}}]}}]}})",
-                            name, seeds, csv_, scales));
+                           name, seeds, csv_, scales));
     return run_sideslip({"sweep", config.string(), "--out", (*dir_ / name).string(), "--jobs", "1"},
                         dir_->path());
   };

@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "hardening/cli_harness.hpp"
+#include "support/cli_runner.hpp"
 
 namespace sideslip::testing {
 namespace {
@@ -41,7 +41,7 @@ std::vector<std::string> sweep_args(const std::string& config, const fs::path& o
 TEST(SweepDeterminism, JobsOneTwoAndEightAndTwoRunsWriteIdenticalBytes) {
   const ScratchDir dir("sweep_determinism");
   const std::string config = (dir / "sweep.json").string();
-  write_bytes(config, sweep_config(3));
+  write_file(config, sweep_config(3));
   const std::vector<std::pair<std::string, int>> runs = {{"j1", 1}, {"j2", 2}, {"j8", 8}, {"j1_again", 1}};
   for (const auto& [name, jobs] : runs) {
     const Outcome o = run_sideslip(sweep_args(config, dir / name, jobs), dir.path());
@@ -57,7 +57,7 @@ TEST(SweepDeterminism, JobsOneTwoAndEightAndTwoRunsWriteIdenticalBytes) {
 TEST(SweepAtomicity, SigkillLeavesNoPartialResultAndARerunCompletes) {
   const ScratchDir dir("sweep_sigkill");
   const std::string config = (dir / "sweep.json").string();
-  write_bytes(config, sweep_config(10));
+  write_file(config, sweep_config(10));
   const fs::path out = dir / "out";
   const auto args = sweep_args(config, out, 2);
 

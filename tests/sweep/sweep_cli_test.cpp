@@ -10,9 +10,9 @@
 
 namespace {
 
-using sweep_test::kSource;
+using sweep_test::kSourceDir;
 using sweep_test::slurp;
-using sweep_test::write_text;
+using sweep_test::write_file;
 using sweep_test::fs::path;
 
 class SweepCli : public sweep_test::TempDirTest {};
@@ -61,12 +61,12 @@ TEST_F(SweepCli, MergeFailsWithExitTwoWhenAShardIsMissing) {
 }
 
 TEST_F(SweepCli, BadConfigsExitTwoNamingTheKeyOrFile) {
-  write_text(dir_ / "bad.json", R"({"cases": [{"name": "a", "file": "data/maneuvers/dlc_low_mu.csv"}],
+  write_file(dir_ / "bad.json", R"({"cases": [{"name": "a", "file": "data/maneuvers/dlc_low_mu.csv"}],
                                      "run": {"estimators": {"ekf": {"speed_nosie_mps": 1}}}})");
   auto o = sideslip("sweep '" + (dir_ / "bad.json").string() + "' --out '" + dir_.string() + "'");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("key 'run.estimators.ekf.speed_nosie_mps': unknown key"), std::string::npos) << o.err;
-  write_text(dir_ / "missing.json", R"({"cases": [{"name": "a", "file": "no/such.csv"}]})");
+  write_file(dir_ / "missing.json", R"({"cases": [{"name": "a", "file": "no/such.csv"}]})");
   o = sideslip("sweep '" + (dir_ / "missing.json").string() + "' --out '" + dir_.string() + "'");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("no/such.csv"), std::string::npos) << o.err;
@@ -78,7 +78,7 @@ TEST_F(SweepCli, BadConfigsExitTwoNamingTheKeyOrFile) {
 TEST_F(SweepCli, PrintConfigIsAConfigThatGivesTheSameRun) {
   const auto printed = sideslip("sweep configs/paper.json --seeds 2 --print-config");
   ASSERT_EQ(printed.code, 0) << printed.err;
-  write_text(dir_ / "effective.json", printed.out);
+  write_file(dir_ / "effective.json", printed.out);
   ASSERT_EQ(sideslip("sweep configs/paper.json --seeds 2 --out '" + (dir_ / "a").string() + "'").code, 0);
   ASSERT_EQ(
       sideslip("sweep '" + (dir_ / "effective.json").string() + "' --out '" + (dir_ / "b").string() + "'")
@@ -92,7 +92,7 @@ TEST_F(SweepCli, PrintConfigIsAConfigThatGivesTheSameRun) {
 TEST_F(SweepCli, GoldenPaperTables) {
   const auto o = sideslip("sweep configs/paper.json --jobs 2 --out '" + dir_.string() + "'");
   ASSERT_EQ(o.code, 0) << o.err;
-  const std::string golden = slurp(path(kSource) / "tests/golden/paper_tables.md");
+  const std::string golden = slurp(path(kSourceDir) / "tests/golden/paper_tables.md");
   ASSERT_FALSE(golden.empty()) << "tests/golden/paper_tables.md is missing (scripts/make_golden)";
   const std::string now = slurp(dir_ / "tables.md");
   if (now != golden) {
@@ -131,7 +131,7 @@ TEST_F(SweepCli, PlotRendersTheTraceAndTheBarChart) {
     GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/numpy (scripts/setup installs them)";
   const path trace = dir_ / "short.csv";
   ASSERT_EQ(sideslip("run tests/data/bicycle_sine_0p025.csv --trace '" + trace.string() + "'").code, 0);
-  const std::string command = "cd '" + kSource +
+  const std::string command = "cd '" + kSourceDir +
                               "' && scripts/plot --bars --width-px 640 --height-px 400 --out '" +
                               (dir_ / "fig").string() + "' '" + trace.string() + "' >/dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0);

@@ -1,12 +1,20 @@
 #pragma once
-// Runs the real `sideslip` executable (SIDESLIP_EXE) without a shell: argv exactly as given, stdout
-// and stderr captured to files, exit status and the child's peak resident memory from wait4().
+// Runs the real `sideslip` executable (SIDESLIP_EXE) from the end-to-end tests and captures what it
+// did: exit code, signal, stdout and stderr (to files in a scratch directory, read back afterwards).
+// Two ways in:
+//   run_sideslip_shell  a shell fragment ("run 'a.csv' --format json"): quoting as on the command line;
+//   run_sideslip        argv exactly as given, no shell (posix_spawn), plus the child's peak memory;
+//                       spawn_sideslip / wait_for_sideslip split it, to signal the child in between.
+// ScratchDir and ScratchDirTest give each test its own directory, removed afterwards.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,9 +33,9 @@ inline const std::string kSourceDir = SIDESLIP_SOURCE_DIR;
 
 struct Outcome {
   int code = -1;          // exit code; -1 when killed by a signal
-  int signal = 0;         // the signal that ended the child, 0 if it exited
+  int signal = 0;         // the signal that ended the child, 0 if it exited (run_sideslip only)
   std::string out, err;   // stdout, stderr
-  long peak_rss_kib = 0;  // ru_maxrss of the child
+  long peak_rss_kib = 0;  // ru_maxrss of the child (run_sideslip only)
 };
 
 inline std::string slurp(const fs::path& p) {
@@ -37,17 +45,17 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-inline void write_bytes(const fs::path& p, const std::string& content) {
+inline void write_file(const fs::path& p, const std::string& content) {
   std::ofstream out(p, std::ios::binary);
   out << content;
   if (!out) throw std::runtime_error("cannot write test file " + p.string());
 }
 
-// A fresh directory under the system temp dir, removed on destruction.
+// A fresh directory <tmp>/sideslip_<name>_<pid>, removed (even when made read-only) on destruction.
 class ScratchDir {
  public:
   explicit ScratchDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("sideslip_hardening_" + std::to_string(::getpid()) + "_" + name)) {
+      : path_(fs::temp_directory_path() / ("sideslip_" + name + "_" + std::to_string(::getpid()))) {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -56,12 +64,30 @@ class ScratchDir {
     fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ignored);
     fs::remove_all(path_, ignored);
   }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+
   const fs::path& path() const { return path_; }
   fs::path operator/(const std::string& name) const { return path_ / name; }
 
  private:
   fs::path path_;
 };
+
+// Runs `sideslip ARGS` through the shell, in `cwd` (the test's own working directory when empty),
+// stdout and stderr to files in `scratch`. ARGS is a shell fragment: quote paths as on a command line.
+inline Outcome run_sideslip_shell(const std::string& args, const fs::path& scratch,
+                                  const fs::path& cwd = {}) {
+  const fs::path out = scratch / "stdout", err = scratch / "stderr";
+  std::string command = "'" + kExe + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  if (!cwd.empty()) command = "cd '" + cwd.string() + "' && " + command;
+  const int status = std::system(command.c_str());
+  Outcome o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.out = slurp(out);
+  o.err = slurp(err);
+  return o;
+}
 
 // Starts `sideslip args...` in `cwd` (the source dir by default, where the default vehicle path
 // resolves), stdout and stderr to files in `scratch`; returns the child's pid.
@@ -107,5 +133,29 @@ inline Outcome run_sideslip(const std::vector<std::string>& args, const fs::path
                             const fs::path& cwd = kSourceDir) {
   return wait_for_sideslip(spawn_sideslip(args, scratch, cwd), scratch);
 }
+
+// "<area>_<suite>_<test>" of the running test, '/' of parameterised names replaced: a directory name.
+inline std::string current_test_dir_name(const std::string& area) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = area + "_" + info->test_suite_name() + "_" + info->name();
+  std::replace(name.begin(), name.end(), '/', '_');
+  return name;
+}
+
+// A fixture with a fresh scratch directory per test (dir_), created before the test body and removed
+// after it; `area` keeps the directories of the test folders apart.
+class ScratchDirTest : public ::testing::Test {
+ protected:
+  explicit ScratchDirTest(const std::string& area) : scratch_(current_test_dir_name(area)) {}
+
+  // Writes `content` to dir_/name and returns that path.
+  fs::path write(const std::string& name, const std::string& content) const {
+    write_file(dir_ / name, content);
+    return dir_ / name;
+  }
+
+  const ScratchDir scratch_;
+  const fs::path& dir_ = scratch_.path();
+};
 
 }  // namespace sideslip::testing
