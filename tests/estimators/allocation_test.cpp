@@ -1,28 +1,18 @@
-// step() must not touch the heap (issue 7): a counting global operator new, for this test binary only.
+// step() must not touch the heap (issue 7): counted by the replaced global operator new of
+// support/counting_new.hpp, which this file alone of the estimators' test binary includes.
 #include <gtest/gtest.h>
 
 #include <cstddef>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "estimator_test_support.hpp"
 #include "sideslip/estimators/estimator_factory.hpp"
-
-namespace {
-std::size_t g_allocations = 0;
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 namespace sideslip {
 namespace {
+
+using testing::allocation_count;
 
 TEST(EstimatorAllocations, StepNeverAllocates) {
   EstimatorSettings s;
@@ -35,17 +25,17 @@ TEST(EstimatorAllocations, StepNeverAllocates) {
     auto estimator = make_estimator(id, test::big_suv(), s);
     estimator->reset(truth.measurements.front());
     double checksum = 0.0;
-    const std::size_t before = g_allocations;
+    const std::size_t before = allocation_count();
     for (int pass = 0; pass < 10; ++pass) {
       for (const Measurement& m : truth.measurements) checksum += estimator->step(m).beta_rad;
     }
-    EXPECT_EQ(g_allocations - before, 0u) << id;
+    EXPECT_EQ(allocation_count() - before, 0u) << id;
     EXPECT_TRUE(std::isfinite(checksum)) << id;
   }
   // The counter works: a vector allocates.
-  const std::size_t before = g_allocations;
+  const std::size_t before = allocation_count();
   std::vector<double>* v = new std::vector<double>(10);
-  EXPECT_GE(g_allocations - before, 2u);
+  EXPECT_GE(allocation_count() - before, 2u);
   delete v;
 }
 

@@ -1,35 +1,21 @@
 // The lockstep loop allocates only before it starts: the number of heap allocations of a run does not
-// depend on its length. A counting global operator new, for this test binary only.
-#include "support/big_suv_params.hpp"
+// depend on its length. Counted by the replaced global operator new of support/counting_new.hpp, which
+// this file alone of the eval test binary includes.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstddef>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "sideslip/estimators/estimator_factory.hpp"
 #include "sideslip/eval/runner.hpp"
-
-// GCC 12 sees the inlined std::allocator's `new` paired with this file's free() and warns; the pair
-// (malloc in operator new, free in operator delete) is matched, so the warning is a false positive.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::size_t g_allocations = 0;
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/big_suv_params.hpp"
+#include "support/counting_new.hpp"
 
 namespace sideslip {
 namespace {
+
+using testing::allocation_count;
 
 VehicleParams big_suv() { return sideslip::testing::big_suv_params(); }
 
@@ -52,9 +38,9 @@ std::size_t allocations_of_run(std::size_t n) {
     owned.push_back(make_estimator(id, big_suv(), EstimatorSettings{}));
     estimators.push_back(owned.back().get());
   }
-  const std::size_t before = g_allocations;
+  const std::size_t before = allocation_count();
   const RunResult result = run_lockstep(truth, measurements, estimators, {});
-  const std::size_t used = g_allocations - before;
+  const std::size_t used = allocation_count() - before;
   EXPECT_EQ(result.metrics.size(), 3u);
   EXPECT_EQ(result.metrics[0].steps, n);
   return used;

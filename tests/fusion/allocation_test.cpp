@@ -1,36 +1,26 @@
-// step() of the fusion EKF and of the UKF allocates nothing (fixed-size Eigen): counted through a
-// replaced global operator new, which this test binary alone uses.
+// step() of the fusion EKF and of the UKF allocates nothing (fixed-size Eigen): counted by the replaced
+// global operator new of support/counting_new.hpp, which this file alone of the fusion test binary includes.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cstddef>
+#include <vector>
 
 #include "fusion_test_support.hpp"
 #include "sideslip/estimators/fusion_ekf.hpp"
 #include "sideslip/estimators/kinematic_ukf.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 namespace sideslip {
 namespace {
 
+using testing::allocation_count;
+
 template <class Filter>
-long allocations_in_steps(Filter& filter, const std::vector<test::Sample>& data) {
+std::size_t allocations_in_steps(Filter& filter, const std::vector<test::Sample>& data) {
   filter.reset(data.front().measurement);
-  const long before = g_allocations.load();
+  const std::size_t before = allocation_count();
   for (const auto& s : data) filter.step(s.measurement);
-  return g_allocations.load() - before;
+  return allocation_count() - before;
 }
 
 TEST(Allocation, StepDoesNotAllocate) {
@@ -39,15 +29,15 @@ TEST(Allocation, StepDoesNotAllocate) {
   o.duration_s = 5.0;
   const auto data = test::generate(v, FusionSettings{}, {[](double t) { return 0.2 * std::sin(t); }}, o);
   // Verify the counter counts.
-  const long before = g_allocations.load();
+  const std::size_t before = allocation_count();
   int* volatile probe = new int(3);
   delete probe;
-  ASSERT_EQ(g_allocations.load() - before, 1);
+  ASSERT_EQ(allocation_count() - before, 1u);
 
   FusionEkf fusion(v, EstimatorSettings{}, FusionSettings{});
-  EXPECT_EQ(allocations_in_steps(fusion, data), 0);
+  EXPECT_EQ(allocations_in_steps(fusion, data), 0u);
   KinematicUkf ukf(v, EstimatorSettings{}, UkfSettings{});
-  EXPECT_EQ(allocations_in_steps(ukf, data), 0);
+  EXPECT_EQ(allocations_in_steps(ukf, data), 0u);
 }
 
 }  // namespace
