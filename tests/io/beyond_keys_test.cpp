@@ -2,22 +2,14 @@
 // read, units converted at the edge, print → parse → print a fixed point, unknown keys named.
 #include <gtest/gtest.h>
 
-#include "sideslip/error.hpp"
+#include "io_test_support.hpp"
 #include "sideslip/io/run_config.hpp"
 #include "sideslip/units.hpp"
 
 namespace sideslip {
 namespace {
 
-std::string error_of(const std::string& text) {
-  try {
-    run_config_from_json(nlohmann::json::parse(text), "cfg.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError for " << text;
-  return "";
-}
+using test::run_config_error_of;
 
 TEST(BeyondKeys, DefaultsAreOffAndTheEstimatorsAreThePapers) {
   const RunConfig c;
@@ -86,19 +78,19 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
 }
 
 TEST(BeyondKeys, BadValuesNameTheKeyPath) {
-  EXPECT_EQ(error_of(R"({"estimators": {"fusion": {"tire_noise": 1}}})"),
+  EXPECT_EQ(run_config_error_of(R"({"estimators": {"fusion": {"tire_noise": 1}}})"),
             "cfg.json: key 'estimators.fusion.tire_noise': unknown key");
-  EXPECT_EQ(error_of(R"({"estimators": {"ukf": {"kappa": -3}}})"),
+  EXPECT_EQ(run_config_error_of(R"({"estimators": {"ukf": {"kappa": -3}}})"),
             "cfg.json: key 'estimators.ukf.kappa': must be > -2 (got -3)");
-  EXPECT_EQ(error_of(R"({"sensors": {"ay_latency_s": -0.04}})"),
+  EXPECT_EQ(run_config_error_of(R"({"sensors": {"ay_latency_s": -0.04}})"),
             "cfg.json: key 'sensors.ay_latency_s': must be >= 0 (got -0.04)");
-  EXPECT_EQ(error_of(R"({"sensors": {"accelerometer_source": "imu"}})"),
+  EXPECT_EQ(run_config_error_of(R"({"sensors": {"accelerometer_source": "imu"}})"),
             "cfg.json: key 'sensors.accelerometer_source': unknown value 'imu' (known: cg, sprung_mass)");
-  EXPECT_EQ(error_of(R"({"calibration": {"mode": "manual"}})"),
+  EXPECT_EQ(run_config_error_of(R"({"calibration": {"mode": "manual"}})"),
             "cfg.json: key 'calibration.mode': unknown value 'manual' (known: off, window, auto)");
-  EXPECT_EQ(error_of(R"({"calibration": {"mode": "window", "start_s": 2, "end_s": 1}})"),
+  EXPECT_EQ(run_config_error_of(R"({"calibration": {"mode": "window", "start_s": 2, "end_s": 1}})"),
             "cfg.json: key 'calibration.end_s': must be > start_s in mode 'window' (got 2 and 1)");
-  EXPECT_EQ(error_of(R"({"calibration": {"window": [0, 1]}})"),
+  EXPECT_EQ(run_config_error_of(R"({"calibration": {"window": [0, 1]}})"),
             "cfg.json: key 'calibration.window': unknown key");
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "io_test_support.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/io/json_reader.hpp"
 #include "sideslip/units.hpp"
@@ -21,17 +22,7 @@ VehicleParams suv() {
 
 const char* kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
 
-// The message of the InputError `f` throws; fails the test when it throws nothing.
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
+using test::error_of;
 
 TEST(ManeuverCsv, ConvertsCarSimUnitsToSiOnce) {
   const std::string text = std::string(kHeader) +

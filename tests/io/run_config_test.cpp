@@ -2,21 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include "sideslip/error.hpp"
+#include "io_test_support.hpp"
 #include "sideslip/units.hpp"
 
 namespace sideslip {
 namespace {
 
-std::string error_of_json(const std::string& text) {
-  try {
-    run_config_from_json(nlohmann::json::parse(text), "cfg.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError for " << text;
-  return "";
-}
+using test::run_config_error_of;
 
 TEST(RunConfig, DefaultsAreThePapers) {
   const RunConfig c;
@@ -74,23 +66,23 @@ TEST(RunConfig, OverridesApplyOnTopOfABase) {
 }
 
 TEST(RunConfigErrors, UnknownKeysAndBadValuesNameTheKeyPath) {
-  EXPECT_EQ(error_of_json(R"({"sensor": {}})"), "cfg.json: key 'sensor': unknown key");
-  EXPECT_EQ(error_of_json(R"({"sensors": {"yaw_noise_deg_s": 1}})"),
+  EXPECT_EQ(run_config_error_of(R"({"sensor": {}})"), "cfg.json: key 'sensor': unknown key");
+  EXPECT_EQ(run_config_error_of(R"({"sensors": {"yaw_noise_deg_s": 1}})"),
             "cfg.json: key 'sensors.yaw_noise_deg_s': unknown key");
-  EXPECT_EQ(error_of_json(R"({"estimators": {"ekf": {"speed_noise_mps": 0}}})"),
+  EXPECT_EQ(run_config_error_of(R"({"estimators": {"ekf": {"speed_noise_mps": 0}}})"),
             "cfg.json: key 'estimators.ekf.speed_noise_mps': must be > 0 (got 0)");
-  EXPECT_EQ(error_of_json(R"({"estimators": {"aoki": {"pole1_per_s": 2}}})"),
+  EXPECT_EQ(run_config_error_of(R"({"estimators": {"aoki": {"pole1_per_s": 2}}})"),
             "cfg.json: key 'estimators.aoki.pole1_per_s': must be < 0 for a stable observer (got 2)");
-  EXPECT_EQ(error_of_json(R"({"estimators": {"ekf": {"form": "magic"}}})"),
+  EXPECT_EQ(run_config_error_of(R"({"estimators": {"ekf": {"form": "magic"}}})"),
             "cfg.json: key 'estimators.ekf.form': unknown value 'magic' (known: current_estimator, literal)");
-  EXPECT_EQ(error_of_json(R"({"sensors": {"ax_noise_mps2": -1}})"),
+  EXPECT_EQ(run_config_error_of(R"({"sensors": {"ax_noise_mps2": -1}})"),
             "cfg.json: key 'sensors.ax_noise_mps2': must be >= 0 (got -1)");
-  EXPECT_EQ(error_of_json(R"({"sensors": {"preset": "loud"}})"),
+  EXPECT_EQ(run_config_error_of(R"({"sensors": {"preset": "loud"}})"),
             "cfg.json: key 'sensors.preset': unknown noise preset 'loud' (known: paper, none)");
-  EXPECT_EQ(error_of_json(R"({"seed": -3})"), "cfg.json: key 'seed': must be >= 0 (got -3)");
-  EXPECT_EQ(error_of_json(R"({"estimators": {"ids": ["ekf", "ekf"]}})"),
+  EXPECT_EQ(run_config_error_of(R"({"seed": -3})"), "cfg.json: key 'seed': must be >= 0 (got -3)");
+  EXPECT_EQ(run_config_error_of(R"({"estimators": {"ids": ["ekf", "ekf"]}})"),
             "cfg.json: key 'estimators.ids': duplicate id 'ekf'");
-  EXPECT_EQ(error_of_json(R"({"estimators": {"period_s": -0.04}})"),
+  EXPECT_EQ(run_config_error_of(R"({"estimators": {"period_s": -0.04}})"),
             "cfg.json: key 'estimators.period_s': must be > 0 (got -0.04)");
 }
 

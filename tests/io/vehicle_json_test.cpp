@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "io_test_support.hpp"
 #include "sideslip/error.hpp"
 
 namespace sideslip {
@@ -17,13 +18,7 @@ nlohmann::json suv_json() {
 }
 
 std::string error_of(const nlohmann::json& j) {
-  try {
-    vehicle_from_json(j, "v.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
+  return test::error_of([&] { vehicle_from_json(j, "v.json"); });
 }
 
 TEST(VehicleJson, ShippedBigSuvHasThePublicValues) {
