@@ -39,6 +39,15 @@ inline void validate_common(const VehicleParams& vehicle, const EstimatorSetting
   require_positive(vehicle.cornering_stiffness_rear_n_per_rad, "vehicle.cornering_stiffness_rear_n_per_rad");
 }
 
+// The paper EKF's noise and initial-covariance settings (estimators.ekf), which the UKF shares.
+inline void validate_ekf(const EkfSettings& ekf) {
+  require_positive(ekf.yaw_rate_noise_rad_s, "estimators.ekf.yaw_rate_noise_rad_s");
+  require_positive(ekf.accel_noise_mps2, "estimators.ekf.accel_noise_mps2");
+  require_positive(ekf.speed_noise_mps, "estimators.ekf.speed_noise_mps");
+  require_positive(ekf.initial_vx_std_mps, "estimators.ekf.initial_vx_std_mps");
+  require_positive(ekf.initial_vy_std_mps, "estimators.ekf.initial_vy_std_mps");
+}
+
 // The invalid-sample policy of every estimator: a sample is valid when every field is finite and
 // inside a physical envelope far beyond any car (yaw rate 10 rad/s = 573 deg/s, accelerations 100 m/s²
 // ≈ 10 g, road-wheel angle ±90°, speed ±200 m/s). Anything else is a sensor fault: the estimator flags

@@ -81,11 +81,7 @@ Eigen::Matrix3d ekf_process_noise(const EkfSettings& s) {
 KinematicEkf::KinematicEkf(const VehicleParams& vehicle, const EstimatorSettings& settings)
     : settings_(settings), fallback_(vehicle) {
   detail::validate_common(vehicle, settings);
-  detail::require_positive(settings.ekf.yaw_rate_noise_rad_s, "estimators.ekf.yaw_rate_noise_rad_s");
-  detail::require_positive(settings.ekf.accel_noise_mps2, "estimators.ekf.accel_noise_mps2");
-  detail::require_positive(settings.ekf.speed_noise_mps, "estimators.ekf.speed_noise_mps");
-  detail::require_positive(settings.ekf.initial_vx_std_mps, "estimators.ekf.initial_vx_std_mps");
-  detail::require_positive(settings.ekf.initial_vy_std_mps, "estimators.ekf.initial_vy_std_mps");
+  detail::validate_ekf(settings.ekf);
   process_noise_ = ekf_process_noise(settings.ekf);
   speed_variance_mps2_ = settings.ekf.speed_noise_mps * settings.ekf.speed_noise_mps;
 }

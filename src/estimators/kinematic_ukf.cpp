@@ -47,11 +47,7 @@ KinematicUkf::KinematicUkf(const VehicleParams& vehicle, const EstimatorSettings
     : settings_(settings), fallback_(vehicle) {
   // The paper EKF's noise settings are shared: the UKF is the same filter with another linearisation.
   detail::validate_common(vehicle, settings);
-  detail::require_positive(settings.ekf.yaw_rate_noise_rad_s, "estimators.ekf.yaw_rate_noise_rad_s");
-  detail::require_positive(settings.ekf.accel_noise_mps2, "estimators.ekf.accel_noise_mps2");
-  detail::require_positive(settings.ekf.speed_noise_mps, "estimators.ekf.speed_noise_mps");
-  detail::require_positive(settings.ekf.initial_vx_std_mps, "estimators.ekf.initial_vx_std_mps");
-  detail::require_positive(settings.ekf.initial_vy_std_mps, "estimators.ekf.initial_vy_std_mps");
+  detail::validate_ekf(settings.ekf);
   detail::require_positive(ukf.alpha, "estimators.ukf.alpha");
   detail::require_non_negative(ukf.beta, "estimators.ukf.beta");
   if (!(std::isfinite(ukf.kappa) && 2.0 + ukf.kappa > 0.0)) {
