@@ -1,5 +1,7 @@
 #include "sideslip/estimators/fusion_ekf.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -16,9 +18,10 @@ using fusion::State;
 
 using detail::require_non_negative;
 using detail::require_positive;
+using detail::require_positive_deg;
 
 const FusionSettings& checked(const FusionSettings& f) {
-  require_positive(f.yaw_rate_noise_rad_s, "estimators.fusion.yaw_rate_noise_rad_s");
+  require_positive_deg(f.yaw_rate_noise_rad_s, "estimators.fusion.yaw_rate_noise_deg_s");
   require_positive(f.accel_noise_mps2, "estimators.fusion.accel_noise_mps2");
   require_positive(f.speed_noise_mps, "estimators.fusion.speed_noise_mps");
   require_positive(f.tire_model_noise_mps2, "estimators.fusion.tire_model_noise_mps2");
@@ -29,10 +32,15 @@ const FusionSettings& checked(const FusionSettings& f) {
   require_positive(f.min_friction, "estimators.fusion.min_friction");
   require_positive(f.max_friction, "estimators.fusion.max_friction");
   if (f.max_friction < f.min_friction) {
-    throw InputError("key 'estimators.fusion.max_friction': must be >= estimators.fusion.min_friction");
+    throw InputError(fmt::format(
+        "key 'estimators.fusion.max_friction': must be >= estimators.fusion.min_friction = {}, got {}",
+        f.min_friction, f.max_friction));
   }
   if (f.initial_friction < f.min_friction || f.initial_friction > f.max_friction) {
-    throw InputError("key 'estimators.fusion.initial_friction': must lie in [min_friction, max_friction]");
+    throw InputError(
+        fmt::format("key 'estimators.fusion.initial_friction': must lie in [estimators.fusion.min_friction, "
+                    "estimators.fusion.max_friction] = [{}, {}], got {}",
+                    f.min_friction, f.max_friction, f.initial_friction));
   }
   require_positive(f.innovation_window_s, "estimators.fusion.innovation_window_s");
   require_positive(f.innovation_threshold, "estimators.fusion.innovation_threshold");

@@ -135,6 +135,19 @@ TEST_F(RunBeyond, SweepRunsApplyTheCalibrationAsRunDoes) {
   EXPECT_LT(mean["cal"], 0.25 * mean["raw"]);
 }
 
+TEST_F(RunBeyond, ASettingTheEstimatorRejectsIsNamedByItsConfigKey) {
+  // 5e-324 deg/s passes the reader (> 0) but is 0 rad/s: the fusion EKF rejects it, naming the key the
+  // user wrote (in deg/s, not the rad/s it is held in).
+  const fs::path cfg =
+      write("n.json", R"({"estimators": {"ids": ["fusion"], "fusion": {"yaw_rate_noise_deg_s": 5e-324}}})");
+  const Outcome o = sideslip("run tests/data/bicycle_sine_0p025.csv --config '" + cfg.string() + "'");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("key 'estimators.fusion.yaw_rate_noise_deg_s': must be a finite number > 0"),
+            std::string::npos)
+      << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;
+}
+
 TEST_F(RunBeyond, SprungMassAccelerometersNeedTheirColumns) {
   const fs::path cfg = write("s.json", R"({"sensors": {"accelerometer_source": "sprung_mass"}})");
   const Outcome o = sideslip("run tests/data/bicycle_sine_0p025.csv --config '" + cfg.string() + "'");
