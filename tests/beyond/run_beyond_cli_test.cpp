@@ -19,14 +19,10 @@ using sideslip::testing::kSourceDir;
 using sideslip::testing::Outcome;
 using sideslip::testing::slurp;
 
-class RunBeyond : public sideslip::testing::ScratchDirTest {
+// `sideslip ARGS` from the repository root (the README's commands are written for it).
+class RunBeyond : public sideslip::testing::CliTest {
  protected:
-  RunBeyond() : ScratchDirTest("beyond") {}
-
-  // `sideslip ARGS` from the repository root (the README's commands are written for it).
-  Outcome sideslip(const std::string& args) const {
-    return sideslip::testing::run_sideslip_shell(args, dir_, kSourceDir);
-  }
+  RunBeyond() : CliTest("beyond", kSourceDir) {}
 };
 
 TEST_F(RunBeyond, EstimatorsFlagChoosesAndOrdersTheEstimatorsOverTheConfig) {

@@ -24,14 +24,10 @@ const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
 const std::string kFile025 = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 const std::string kFile01 = kSourceDir + "/tests/data/bicycle_sine_0p01.csv";
 
-class RunCommand : public sideslip::testing::ScratchDirTest {
+// `sideslip ARGS` (a shell fragment) runs in the test's own working directory unless a test names one.
+class RunCommand : public sideslip::testing::CliTest {
  protected:
-  RunCommand() : ScratchDirTest("cli") {}
-
-  // Runs `sideslip ARGS` (a shell fragment) in `cwd` (this test's working directory when empty).
-  Outcome sideslip(const std::string& args, const fs::path& cwd = {}) const {
-    return sideslip::testing::run_sideslip_shell(args, dir_, cwd);
-  }
+  RunCommand() : CliTest("cli", {}) {}
 
   // A bad input: exit 2 and the message names the location.
   void expect_bad_input(const std::string& args, const std::string& location) const {

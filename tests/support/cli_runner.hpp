@@ -5,7 +5,7 @@
 //   run_sideslip_shell  a shell fragment ("run 'a.csv' --format json"): quoting as on the command line;
 //   run_sideslip        argv exactly as given, no shell (posix_spawn), plus the child's peak memory;
 //                       spawn_sideslip / wait_for_sideslip split it, to signal the child in between.
-// ScratchDir and ScratchDirTest give each test its own directory, removed afterwards.
+// ScratchDir gives a test its own directory, removed afterwards; CliTest is a fixture with both.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -20,6 +20,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 extern char** environ;
@@ -142,11 +143,18 @@ inline std::string current_test_dir_name(const std::string& area) {
   return name;
 }
 
-// A fixture with a fresh scratch directory per test (dir_), created before the test body and removed
-// after it; `area` keeps the directories of the test folders apart.
-class ScratchDirTest : public ::testing::Test {
+// A fixture for the end-to-end tests: a fresh scratch directory per test (dir_), created before the
+// test body and removed after it, and the CLI through the shell (run_sideslip_shell), run in `cwd`
+// unless a call names another directory. `area` keeps the directories of the test folders apart.
+class CliTest : public ::testing::Test {
  protected:
-  explicit ScratchDirTest(const std::string& area) : scratch_(current_test_dir_name(area)) {}
+  CliTest(const std::string& area, fs::path cwd)
+      : scratch_(current_test_dir_name(area)), cwd_(std::move(cwd)) {}
+
+  Outcome sideslip(const std::string& args) const { return run_sideslip_shell(args, dir_, cwd_); }
+  Outcome sideslip(const std::string& args, const fs::path& cwd) const {
+    return run_sideslip_shell(args, dir_, cwd);
+  }
 
   // Writes `content` to dir_/name and returns that path.
   fs::path write(const std::string& name, const std::string& content) const {
@@ -156,6 +164,9 @@ class ScratchDirTest : public ::testing::Test {
 
   const ScratchDir scratch_;
   const fs::path& dir_ = scratch_.path();
+
+ private:
+  const fs::path cwd_;
 };
 
 }  // namespace sideslip::testing

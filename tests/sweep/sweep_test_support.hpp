@@ -11,18 +11,13 @@ namespace sweep_test {
 namespace fs = std::filesystem;
 
 using sideslip::testing::kSourceDir;
-using sideslip::testing::Outcome;
 using sideslip::testing::slurp;
 using sideslip::testing::write_file;
 
-class TempDirTest : public sideslip::testing::ScratchDirTest {
+// `sideslip ARGS` from the repository root (the configs' paths are relative to it).
+class TempDirTest : public sideslip::testing::CliTest {
  protected:
-  TempDirTest() : ScratchDirTest("sweep") {}
-
-  // Runs `sideslip ARGS` from the repository root (the configs' paths are relative to it).
-  Outcome sideslip(const std::string& args) const {
-    return sideslip::testing::run_sideslip_shell(args, dir_, kSourceDir);
-  }
+  TempDirTest() : CliTest("sweep", kSourceDir) {}
 };
 
 // Runs `body` with the repository root as the current directory (library tests of cwd-relative configs).
