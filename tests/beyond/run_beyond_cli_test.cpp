@@ -1,60 +1,28 @@
 // End-to-end: `sideslip run` with the issue-8 options (--estimators, calibration, the real-log example
 // of the README, sprung-mass accelerometers), through the shell.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "support/cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kExe = SIDESLIP_EXE;
-const std::string kSource = SIDESLIP_SOURCE_DIR;
+using sideslip::testing::kSourceDir;
+using sideslip::testing::Outcome;
+using sideslip::testing::slurp;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class RunBeyond : public ::testing::Test {
+// `sideslip ARGS` from the repository root (the README's commands are written for it).
+class RunBeyond : public sideslip::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sideslip_beyond_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // `sideslip ARGS` from the repository root (the README's commands are written for it).
-  Outcome sideslip(const std::string& args) const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = "cd '" + kSource + "' && '" + kExe + "' " + args + " >'" + out.string() +
-                                "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-
-  fs::path dir_;
+  RunBeyond() : CliTest("beyond", kSourceDir) {}
 };
 
 TEST_F(RunBeyond, EstimatorsFlagChoosesAndOrdersTheEstimatorsOverTheConfig) {
@@ -110,7 +78,7 @@ TEST_F(RunBeyond, TheReadmeRealLogExampleRunsAndFindsTheLoggersOffsets) {
 TEST_F(RunBeyond, TheReadmeShowsTheRealOutputOfTheRealLogExample) {
   // The README's block: the command line, then stderr (two lines) and the table, indented by 4.
   const std::string command = "run data/examples/vbox_dlc_high_mu.csv --config configs/examples/vbox.json";
-  const std::string readme = slurp(kSource + "/README.md");
+  const std::string readme = slurp(kSourceDir + "/README.md");
   const std::size_t at = readme.find("    $ ./build/sideslip " + command + "\n");
   ASSERT_NE(at, std::string::npos);
   std::istringstream lines(readme.substr(readme.find('\n', at) + 1));
@@ -161,6 +129,19 @@ TEST_F(RunBeyond, SweepRunsApplyTheCalibrationAsRunDoes) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_DOUBLE_EQ(mean["cal"], nlohmann::json::parse(r.out)["results"][0]["mean_abs_deg"].get<double>());
   EXPECT_LT(mean["cal"], 0.25 * mean["raw"]);
+}
+
+TEST_F(RunBeyond, ASettingTheEstimatorRejectsIsNamedByItsConfigKey) {
+  // 5e-324 deg/s passes the reader (> 0) but is 0 rad/s: the fusion EKF rejects it, naming the key the
+  // user wrote (in deg/s, not the rad/s it is held in).
+  const fs::path cfg =
+      write("n.json", R"({"estimators": {"ids": ["fusion"], "fusion": {"yaw_rate_noise_deg_s": 5e-324}}})");
+  const Outcome o = sideslip("run tests/data/bicycle_sine_0p025.csv --config '" + cfg.string() + "'");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("key 'estimators.fusion.yaw_rate_noise_deg_s': must be a finite number > 0"),
+            std::string::npos)
+      << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;
 }
 
 TEST_F(RunBeyond, SprungMassAccelerometersNeedTheirColumns) {
