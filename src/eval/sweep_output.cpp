@@ -32,35 +32,31 @@ std::vector<std::string> write_sweep_outputs(const std::string& dir, const Sweep
   const std::array<std::string, 3> names = {"results.json", "results.csv", "tables.md"};
   const std::array<std::string (*)(const SweepResults&), 3> formatters = {
       format_results_json, format_results_long_csv, format_tables_markdown};
-  std::array<std::string, 3> contents;
-  // Formatting, then writing (each file fsync'ed, 2-5 ms), run one thread per file when jobs > 1; every
-  // file is formatted before the first is written, so a formatting error leaves no new file behind.
-  const auto for_each_file = [&](auto&& task) {
-    std::array<std::exception_ptr, 3> errors;
-    {
-      std::vector<std::jthread> threads;
-      for (std::size_t i = 0; i < names.size(); ++i) {
-        auto guarded = [&, i] {
-          try {
-            task(i);
-          } catch (...) {
-            errors[i] = std::current_exception();
-          }
-        };
-        if (jobs > 1) {
-          threads.emplace_back(guarded);
-        } else {
-          guarded();
-        }
-      }
-    }  // joined here
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
-  };
-  for_each_file([&](std::size_t i) { contents[i] = formatters[i](results); });
+  // One thread per file when jobs > 1, each formatting and then writing (fsync'ed: 2-10 ms a file), so
+  // that the small files are on disk while results.json is still being formatted. Every file is
+  // complete or absent; an error in one leaves the others as written.
   std::vector<std::string> written;
   for (const std::string& name : names) written.push_back((base / name).string());
-  for_each_file([&](std::size_t i) { write_file_atomically(written[i], contents[i]); });
+  std::array<std::exception_ptr, 3> errors;
+  {
+    std::vector<std::jthread> threads;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      auto format_and_write = [&, i] {
+        try {
+          write_file_atomically(written[i], formatters[i](results));
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      };
+      if (jobs > 1) {
+        threads.emplace_back(format_and_write);
+      } else {
+        format_and_write();
+      }
+    }
+  }  // joined here
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   return written;
 }
 
