@@ -32,11 +32,15 @@ bool write_all(int fd, std::string_view content) {
   throw InputError(fmt::format("{}: {}: {}", path, what, std::strerror(err)));
 }
 
+enum class Placed { kAtPath, kAtTemporary, kNotSupported };
+
 // Linux: the content goes to an unnamed file (O_TMPFILE) in the target's directory and gets a name
-// only once complete, so a process killed while writing (SIGKILL) leaves no partial file at all.
-// Returns false when the file system or kernel lacks O_TMPFILE or /proc (then the named path is used).
-bool write_through_unnamed_file(const std::string& path, const std::string& temporary,
-                                std::string_view content) {
+// only once complete, so a process killed while writing (SIGKILL) leaves no partial file at all. A new
+// file is linked straight to its path (nothing is ever left behind); an existing one cannot be replaced
+// by linkat, so the complete file is linked to `temporary` for the caller to rename over it.
+// kNotSupported when the file system or kernel lacks O_TMPFILE or /proc (then the named path is used).
+Placed write_through_unnamed_file(const std::string& path, const std::string& temporary,
+                                  std::string_view content) {
 #ifdef O_TMPFILE
   std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (dir.empty()) dir = ".";
@@ -44,7 +48,7 @@ bool write_through_unnamed_file(const std::string& path, const std::string& temp
   if (fd < 0) {
     if (errno == ENOENT || errno == ENOTDIR || errno == EACCES || errno == EROFS)
       fail(path, "cannot write file", errno);
-    return false;  // EOPNOTSUPP, EISDIR (old kernel), EINVAL: no O_TMPFILE here
+    return Placed::kNotSupported;  // EOPNOTSUPP, EISDIR (old kernel), EINVAL: no O_TMPFILE here
   }
   if (!write_all(fd, content) || ::fsync(fd) != 0) {
     const int err = errno;
@@ -52,18 +56,26 @@ bool write_through_unnamed_file(const std::string& path, const std::string& temp
     fail(path, "write failed", err);
   }
   const std::string self = fmt::format("/proc/self/fd/{}", fd);
+  if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, path.c_str(), AT_SYMLINK_FOLLOW) == 0) {
+    ::close(fd);
+    return Placed::kAtPath;
+  }
+  if (errno != EEXIST) {
+    ::close(fd);
+    return Placed::kNotSupported;  // no /proc: fall back
+  }
   ::unlink(temporary.c_str());  // a stale name from a process with our pid that was killed
   if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW) != 0) {
     ::close(fd);
-    return false;  // no /proc: fall back
+    return Placed::kNotSupported;
   }
   ::close(fd);
-  return true;
+  return Placed::kAtTemporary;
 #else
   (void)path;
   (void)temporary;
   (void)content;
-  return false;
+  return Placed::kNotSupported;
 #endif
 }
 
@@ -90,8 +102,9 @@ void write_through_named_file(const std::string& path, const std::string& tempor
 void write_file_atomically(const std::string& path, std::string_view content) {
   // The temporary name carries the pid so that two processes writing the same target do not clash.
   const std::string temporary = fmt::format("{}.tmp.{}", path, static_cast<long>(::getpid()));
-  if (!write_through_unnamed_file(path, temporary, content))
-    write_through_named_file(path, temporary, content);
+  const Placed placed = write_through_unnamed_file(path, temporary, content);
+  if (placed == Placed::kAtPath) return;
+  if (placed == Placed::kNotSupported) write_through_named_file(path, temporary, content);
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(temporary.c_str());
