@@ -6,7 +6,7 @@
 #include <array>
 #include <exception>
 #include <filesystem>
-#include <regex>
+#include <string_view>
 #include <system_error>
 #include <thread>
 
@@ -21,6 +21,24 @@ void make_directory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(fmt::format("{}: cannot create the output directory: {}", dir, ec.message()));
+}
+
+// shard_<digits>_of_<digits>.json, the names write_shard_output gives.
+bool is_shard_file_name(std::string_view name) {
+  const auto digits = [&](std::string_view& rest) {
+    std::size_t n = 0;
+    while (n < rest.size() && rest[n] >= '0' && rest[n] <= '9') ++n;
+    rest.remove_prefix(n);
+    return n > 0;
+  };
+  const auto literal = [&](std::string_view& rest, std::string_view text) {
+    if (!rest.starts_with(text)) return false;
+    rest.remove_prefix(text.size());
+    return true;
+  };
+  std::string_view rest = name;
+  return literal(rest, "shard_") && digits(rest) && literal(rest, "_of_") && digits(rest) &&
+         literal(rest, ".json") && rest.empty();
 }
 
 }  // namespace
@@ -70,13 +88,12 @@ std::string write_shard_output(const std::string& dir, const SweepResults& resul
 }
 
 std::vector<std::string> find_shard_files(const std::vector<std::string>& dirs) {
-  static const std::regex pattern(R"(shard_[0-9]+_of_[0-9]+\.json)");
   std::vector<std::string> files;
   for (const std::string& dir : dirs) {
     if (!std::filesystem::is_directory(dir)) throw InputError(fmt::format("{}: not a directory", dir));
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
-      if (entry.is_regular_file() && std::regex_match(name, pattern)) files.push_back(entry.path().string());
+      if (entry.is_regular_file() && is_shard_file_name(name)) files.push_back(entry.path().string());
     }
   }
   std::sort(files.begin(), files.end());
