@@ -149,6 +149,14 @@ SensorSettings scale_sensor_noise(SensorSettings s, double scale) {
   s.ay_noise_mps2 *= scale;
   s.steer_noise_rad *= scale;
   s.speed_noise_mps *= scale;
+  // The random-walk drifts and the sample-time jitter are random sensor errors too: scale 0 is a sensor
+  // without any random draw. Biases, latencies and quantization steps are deterministic: unchanged.
+  s.yaw_rate_drift_rad_s_sqrt_s *= scale;
+  s.ax_drift_mps2_sqrt_s *= scale;
+  s.ay_drift_mps2_sqrt_s *= scale;
+  s.steer_drift_rad_sqrt_s *= scale;
+  s.speed_drift_mps_sqrt_s *= scale;
+  s.sample_time_jitter_s *= scale;
   return s;
 }
 

@@ -88,7 +88,13 @@ TEST(SweepConfig, GridIsTheCartesianProductLastAxisFastest) {
 
 TEST(SweepConfig, PrecedenceRunThenCaseThenGridAndNoiseScaleMultipliesSigmas) {
   json j = base_config();
-  j["cases"][0]["run"] = {{"sensors", {{"ay_noise_mps2", 0.5}, {"ay_bias_mps2", 0.1}}}};
+  j["cases"][0]["run"] = {{"sensors",
+                           {{"ay_noise_mps2", 0.5},
+                            {"ay_bias_mps2", 0.1},
+                            {"speed_drift_mps_sqrt_s", 0.02},
+                            {"sample_time_jitter_s", 0.001},
+                            {"ax_latency_s", 0.05},
+                            {"ay_quantization_mps2", 0.01}}}};
   j["grid"] = json::parse(R"([{"key": "noise_scale", "values": [3]},
                                {"key": "sensors.ax_noise_mps2", "values": [0.2]}])");
   const SweepConfig c = sweep_config_from_json(j, "cfg.json");
@@ -96,6 +102,10 @@ TEST(SweepConfig, PrecedenceRunThenCaseThenGridAndNoiseScaleMultipliesSigmas) {
   EXPECT_EQ(r.seed, 7u);
   EXPECT_DOUBLE_EQ(r.sensors.ay_noise_mps2, 1.5);  // case value × 3
   EXPECT_DOUBLE_EQ(r.sensors.ay_bias_mps2, 0.1);   // biases are not scaled
+  EXPECT_DOUBLE_EQ(r.sensors.speed_drift_mps_sqrt_s, 0.06);  // drift and jitter are random: scaled
+  EXPECT_DOUBLE_EQ(r.sensors.sample_time_jitter_s, 0.003);
+  EXPECT_DOUBLE_EQ(r.sensors.ax_latency_s, 0.05);  // deterministic errors are not
+  EXPECT_DOUBLE_EQ(r.sensors.ay_quantization_mps2, 0.01);
   EXPECT_DOUBLE_EQ(r.sensors.ax_noise_mps2, 0.6);  // grid value × 3
   EXPECT_NEAR(r.sensors.yaw_rate_noise_rad_s, units::deg_to_rad(0.6), 1e-15);
   // Case b starts from the "none" preset: zero stays zero whatever the scale.

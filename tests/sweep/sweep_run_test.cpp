@@ -98,6 +98,26 @@ TEST(SweepRun, NoiseScaleZeroIsTheNoiseFreeSensorAndEverySeedAgrees) {
   });
 }
 
+TEST(SweepRun, NoiseScaleZeroAlsoRemovesDriftAndJitter) {
+  in_source_dir([] {
+    json j = json::parse(R"({
+      "seeds": 3,
+      "run": {"seed": 5, "sensors": {"preset": "none", "speed_source": "true_vx",
+                                     "yaw_rate_drift_deg_s_sqrt_s": 0.05, "speed_drift_mps_sqrt_s": 0.05,
+                                     "sample_time_jitter_s": 0.002}},
+      "cases": [{"name": "dlc", "file": "data/maneuvers/dlc_low_mu.csv"}],
+      "grid": [{"key": "noise_scale", "values": [0, 1]}]
+    })");
+    const SweepResults results = run_sweep(sweep_config_from_json(j, "drift.json"), {});
+    ASSERT_EQ(results.runs.size(), 6u);
+    for (std::size_t s = 1; s < 3; ++s)  // scale 0: every replicate is the same noise-free run
+      for (std::size_t e = 0; e < 3; ++e)
+        EXPECT_EQ(results.runs[s].metrics[e].max_abs_deg, results.runs[0].metrics[e].max_abs_deg);
+    for (std::size_t e = 0; e < 3; ++e)  // scale 1: drift and jitter draw differently per replicate
+      EXPECT_NE(results.runs[3].metrics[e].max_abs_deg, results.runs[4].metrics[e].max_abs_deg) << e;
+  });
+}
+
 TEST(SweepRun, JobsAndShardsNeverChangeAByte) {
   in_source_dir([] {
     const SweepConfig config = small_config(4);

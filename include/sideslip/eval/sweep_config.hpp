@@ -91,7 +91,8 @@ std::optional<SimulatedCase> scenario_simulation(const SweepConfig& config, std:
                                                  std::size_t point);
 std::size_t case_seed_count(const SweepConfig& config, std::size_t case_index);
 
-// Every noise σ of `s` multiplied by `scale` (≥ 0); biases and the speed source unchanged.
+// Every random error of `s` multiplied by `scale` (≥ 0): the white-noise σ, the drift σ and the sample-time
+// jitter σ. Biases, latencies, quantization steps and the speed source are unchanged.
 SensorSettings scale_sensor_noise(SensorSettings s, double scale);
 
 }  // namespace sideslip
