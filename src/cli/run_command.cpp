@@ -60,17 +60,6 @@ std::vector<std::string> estimator_ids_from_list(const std::string& list, const 
   return ids;
 }
 
-nlohmann::json calibration_to_json(const CalibrationResult& c, CalibrationSettings::Mode mode) {
-  return {{"mode", to_string(mode)},
-          {"window_start_s", c.start_s},
-          {"window_end_s", c.end_s},
-          {"samples", c.samples},
-          {"yaw_rate_offset_deg_s", units::rad_to_deg(c.offsets.yaw_rate_rad_s)},
-          {"ax_offset_mps2", c.offsets.ax_mps2},
-          {"ay_offset_mps2", c.offsets.ay_mps2},
-          {"steer_offset_deg", units::rad_to_deg(c.offsets.steer_rad)}};
-}
-
 // Built-in defaults < config file < command-line flags.
 RunConfig effective_config(const RunOptions& o) {
   RunConfig config;
@@ -142,7 +131,7 @@ void run(const RunOptions& o) {
     if (calibration.applied) {
       // The chosen window and the offsets, beside the results (key "calibration", sorted as the rest).
       nlohmann::json j = nlohmann::json::parse(json);
-      j["calibration"] = calibration_to_json(calibration, config.calibration.mode);
+      j["calibration"] = calibration_result_to_json(calibration, config.calibration.mode);
       json = j.dump() + "\n";
     }
     fmt::print("{}", json);

@@ -15,6 +15,7 @@
 #include "sideslip/eval/runner.hpp"
 #include "sideslip/eval/task_tree.hpp"
 #include "sideslip/io/maneuver_csv.hpp"
+#include "sideslip/io/report.hpp"
 #include "sideslip/io/vehicle_json.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/signals/resample.hpp"
@@ -252,6 +253,7 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     record.case_index = p.case_index;
     record.grid_point = p.grid_point;
     record.seed_index = p.seed_index;
+    if (calibration.applied) record.calibration = calibration_result_to_json(calibration, s.run.calibration.mode);
     if (!t.spun_out)
       record.metrics = run_lockstep(t.at_period, measurements, estimators, s.run.metrics).metrics;
     if (options.progress) {

@@ -37,12 +37,14 @@ Metrics metrics_from_json(const nlohmann::json& j) {
 nlohmann::json record_to_json(const RunRecord& r) {
   nlohmann::json metrics = nlohmann::json::array();
   for (const Metrics& m : r.metrics) metrics.push_back(metrics_to_json(m));
-  return {{"run", r.run},
-          {"scenario", r.scenario},
-          {"case_index", r.case_index},
-          {"grid_point", r.grid_point},
-          {"seed_index", r.seed_index},
-          {"results", metrics}};
+  nlohmann::json j = {{"run", r.run},
+                      {"scenario", r.scenario},
+                      {"case_index", r.case_index},
+                      {"grid_point", r.grid_point},
+                      {"seed_index", r.seed_index},
+                      {"results", metrics}};
+  if (!r.calibration.is_null()) j["calibration"] = r.calibration;
+  return j;
 }
 
 RunRecord record_from_json(const nlohmann::json& j) {
@@ -53,6 +55,7 @@ RunRecord record_from_json(const nlohmann::json& j) {
   r.grid_point = j.at("grid_point").get<std::size_t>();
   r.seed_index = j.at("seed_index").get<std::size_t>();
   for (const nlohmann::json& m : j.at("results")) r.metrics.push_back(metrics_from_json(m));
+  if (j.contains("calibration")) r.calibration = j.at("calibration");
   return r;
 }
 
@@ -188,6 +191,7 @@ std::string format_results_json(const SweepResults& results) {
   w.key("runs").begin_array();
   for (const RunRecord& r : results.runs) {
     w.begin_object();
+    if (!r.calibration.is_null()) w.key("calibration").value(r.calibration);
     w.key("case").raw_value(case_names.at(r.case_index));
     w.key("case_index").value(r.case_index);
     std::string& grid = grid_texts.at(r.grid_point);

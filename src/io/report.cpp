@@ -46,6 +46,17 @@ nlohmann::json metrics_to_json(const Metrics& m) {
           {"steps", m.steps}};
 }
 
+nlohmann::json calibration_result_to_json(const CalibrationResult& c, CalibrationSettings::Mode mode) {
+  return {{"mode", to_string(mode)},
+          {"window_start_s", c.start_s},
+          {"window_end_s", c.end_s},
+          {"samples", c.samples},
+          {"yaw_rate_offset_deg_s", units::rad_to_deg(c.offsets.yaw_rate_rad_s)},
+          {"ax_offset_mps2", c.offsets.ax_mps2},
+          {"ay_offset_mps2", c.offsets.ay_mps2},
+          {"steer_offset_deg", units::rad_to_deg(c.offsets.steer_rad)}};
+}
+
 std::string format_results_json(const std::string& file, const nlohmann::json& config,
                                 const nlohmann::json& vehicle, std::span<const Metrics> results) {
   nlohmann::json j = {{"file", file}, {"config", config}};

@@ -49,6 +49,8 @@ SweepResults awkward_results() {
       m.steps = 500;
       rec.metrics.push_back(m);
     }
+    if (run == 1)  // one calibrated run: its object sits first among the record's sorted keys
+      rec.calibration = {{"mode", "auto"}, {"samples", 63}, {"window_end_s", 2.48}, {"yaw_rate_offset_deg_s", -0.0}};
     r.runs.push_back(rec);
   }
   for (std::size_t s = 0; s < 4; ++s) {
@@ -93,6 +95,8 @@ TEST(ResultFormats, ResultsJsonHoldsEveryRecordExactly) {
       EXPECT_TRUE(same(row["p95_abs_deg"], m.p95_abs_deg)) << row;
     }
   }
+  EXPECT_EQ(j["runs"][1]["calibration"], r.runs[1].calibration);
+  EXPECT_FALSE(j["runs"][0].contains("calibration"));
   EXPECT_EQ(j["scenarios"].size(), 4u);
   EXPECT_EQ(j["scenarios"][1]["source"], "tab\there");
   EXPECT_EQ(j["total_runs"], 8);

@@ -7,11 +7,13 @@
 
 #include "sideslip/error.hpp"
 #include "sideslip/estimators/estimator_factory.hpp"
+#include "sideslip/eval/offset_calibration.hpp"
 #include "sideslip/eval/paper_tables.hpp"
 #include "sideslip/eval/runner.hpp"
 #include "sideslip/eval/seed_statistics.hpp"
 #include "sideslip/eval/sweep.hpp"
 #include "sideslip/io/maneuver_csv.hpp"
+#include "sideslip/io/report.hpp"
 #include "sideslip/io/vehicle_json.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/signals/resample.hpp"
@@ -83,6 +85,44 @@ TEST(SweepRun, ReplicateEqualsTheLockstepRunOfThatSeedAndRunIndex) {
       EXPECT_EQ(r.metrics[e].mean_abs_deg, expected.metrics[e].mean_abs_deg);
       EXPECT_EQ(r.metrics[e].gated_steps, expected.metrics[e].gated_steps);
     }
+  });
+}
+
+// With the offset calibration on, every run records the window and offsets it used (those `sideslip run`
+// finds on the same replicate), in results.json and through a shard file; off, records carry none.
+TEST(SweepRun, EveryRunRecordsItsOffsetCalibration) {
+  in_source_dir([] {
+    json j = json::parse(R"({
+      "seeds": 3,
+      "run": {"seed": 5, "sensors": {"preset": "paper", "yaw_rate_bias_deg_s": 0.5},
+              "calibration": {"mode": "window", "start_s": 0, "end_s": 2.5}},
+      "cases": [{"name": "dlc", "file": "data/maneuvers/dlc_low_mu.csv"}]
+    })");
+    const SweepConfig config = sweep_config_from_json(j, "calibrated.json");
+    const SweepResults results = run_sweep(config, {});
+    const VehicleParams vehicle = load_vehicle_file(config.run.vehicle_path).params;
+    const Trace truth =
+        resample(read_maneuver_file("data/maneuvers/dlc_low_mu.csv", config.run.columns, vehicle), 0.04)
+            .trace;
+    ASSERT_EQ(results.runs.size(), 3u);
+    for (const RunRecord& r : results.runs) {
+      const auto measurements = make_measurements(truth, config.run.sensors, vehicle, 5, r.seed_index);
+      const CalibrationResult expected = estimate_offsets(measurements, config.run.calibration, "dlc");
+      ASSERT_FALSE(r.calibration.is_null());
+      EXPECT_EQ(r.calibration, calibration_result_to_json(expected, CalibrationSettings::Mode::kWindow));
+      EXPECT_EQ(r.calibration["samples"], 63);  // 0 to 2.48 s at T = 0.04 s
+      // The injected 0.5 deg/s is found within 5 σ/√N of the paper's gyro noise (0.2 deg/s).
+      EXPECT_NEAR(r.calibration["yaw_rate_offset_deg_s"].get<double>(), 0.5, 5 * 0.2 / std::sqrt(63.0));
+    }
+    const json file = json::parse(format_results_json(results));
+    EXPECT_EQ(file["runs"][1]["calibration"], results.runs[1].calibration);
+    const SweepResults back = parse_shard_json(json::parse(format_shard_json(results)), "shard");
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(back.runs[i].calibration, results.runs[i].calibration);
+
+    j["run"].erase("calibration");
+    const SweepResults off = run_sweep(sweep_config_from_json(j, "uncalibrated.json"), {});
+    EXPECT_TRUE(off.runs[0].calibration.is_null());
+    EXPECT_FALSE(json::parse(format_results_json(off))["runs"][0].contains("calibration"));
   });
 }
 

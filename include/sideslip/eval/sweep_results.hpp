@@ -27,6 +27,7 @@ struct RunRecord {
   std::size_t grid_point = 0;
   std::size_t seed_index = 0;    // Monte Carlo replicate: the run index of the noise streams
   std::vector<Metrics> metrics;  // in the order of the scenario's estimator ids (empty: spun out)
+  nlohmann::json calibration;    // the run's offset calibration (calibration_result_to_json); null: off
 };
 
 // Facts about the truth a scenario ran on, for the analysis (measured, not assumed).
