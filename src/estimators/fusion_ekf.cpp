@@ -48,6 +48,9 @@ const FusionSettings& checked(const FusionSettings& f) {
   require_non_negative(f.bias_random_walk_mps2_sqrt_s, "estimators.fusion.bias_random_walk_mps2_sqrt_s");
   require_non_negative(f.initial_scale_std, "estimators.fusion.initial_scale_std");
   require_non_negative(f.scale_random_walk_sqrt_s, "estimators.fusion.scale_random_walk_sqrt_s");
+  require_non_negative(f.initial_road_gravity_std_mps2, "estimators.fusion.initial_road_gravity_std_mps2");
+  require_non_negative(f.road_gravity_random_walk_mps2_sqrt_s,
+                       "estimators.fusion.road_gravity_random_walk_mps2_sqrt_s");
   require_positive(f.initial_vx_std_mps, "estimators.fusion.initial_vx_std_mps");
   require_positive(f.initial_vy_std_mps, "estimators.fusion.initial_vy_std_mps");
   return f;
@@ -102,6 +105,8 @@ void FusionEkf::reset(const Measurement& first) {
       fusion_.initial_bias_std_mps2 * fusion_.initial_bias_std_mps2;
   prior_covariance_(fusion::kAyScale, fusion::kAyScale) =
       fusion_.initial_scale_std * fusion_.initial_scale_std;
+  prior_covariance_(fusion::kRoadGravity, fusion::kRoadGravity) =
+      fusion_.initial_road_gravity_std_mps2 * fusion_.initial_road_gravity_std_mps2;
   prior_state_(fusion::kFriction) = fusion_.initial_friction;
   prior_covariance_(fusion::kFriction, fusion::kFriction) =
       fusion_.initial_friction_std * fusion_.initial_friction_std;
@@ -205,6 +210,9 @@ Estimate FusionEkf::step(const Measurement& m) {
       fusion_.scale_random_walk_sqrt_s * fusion_.scale_random_walk_sqrt_s * settings_.period_s;
   prior_covariance_(fusion::kFriction, fusion::kFriction) +=
       fusion_.friction_random_walk_sqrt_s * fusion_.friction_random_walk_sqrt_s * settings_.period_s;
+  prior_covariance_(fusion::kRoadGravity, fusion::kRoadGravity) += fusion_.road_gravity_random_walk_mps2_sqrt_s *
+                                                                   fusion_.road_gravity_random_walk_mps2_sqrt_s *
+                                                                   settings_.period_s;
   prior_covariance_ = 0.5 * (prior_covariance_ + prior_covariance_.transpose()).eval();
 
   last_ = out;

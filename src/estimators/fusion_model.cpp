@@ -25,7 +25,7 @@ State FusionModel::predict(const State& x, const Measurement& m, double period_s
   State next = x;
   next(kVx) = x(kVx) + period_s * (m.ax_mps2 + m.yaw_rate_rad_s * x(kVy));
   next(kVy) =
-      x(kVy) + period_s * ((m.ay_mps2 - x(kAyBias)) / (1.0 + x(kAyScale)) - m.yaw_rate_rad_s * x(kVx));
+      x(kVy) + period_s * ((m.ay_mps2 - x(kAyBias)) / (1.0 + x(kAyScale)) + x(kRoadGravity) - m.yaw_rate_rad_s * x(kVx));
   return next;
 }
 
@@ -36,6 +36,7 @@ Covariance FusionModel::transition_jacobian(const State& x, const Measurement& m
   f(kVy, kVx) = -period_s * m.yaw_rate_rad_s;
   f(kVy, kAyBias) = -period_s * gain;
   f(kVy, kAyScale) = -period_s * (m.ay_mps2 - x(kAyBias)) * gain * gain;
+  f(kVy, kRoadGravity) = period_s;
   return f;
 }
 

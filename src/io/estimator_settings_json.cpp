@@ -107,6 +107,10 @@ EstimatorSettings estimator_settings_from_json(JsonObjectReader& r, EstimatorSet
     u.initial_bias_std_mps2 = f->non_negative_number_or("initial_bias_std_mps2", u.initial_bias_std_mps2);
     u.bias_random_walk_mps2_sqrt_s =
         f->non_negative_number_or("bias_random_walk_mps2_sqrt_s", u.bias_random_walk_mps2_sqrt_s);
+    u.initial_road_gravity_std_mps2 =
+        f->non_negative_number_or("initial_road_gravity_std_mps2", u.initial_road_gravity_std_mps2);
+    u.road_gravity_random_walk_mps2_sqrt_s = f->non_negative_number_or(
+        "road_gravity_random_walk_mps2_sqrt_s", u.road_gravity_random_walk_mps2_sqrt_s);
     u.initial_scale_std = f->non_negative_number_or("initial_scale_std", u.initial_scale_std);
     u.scale_random_walk_sqrt_s =
         f->non_negative_number_or("scale_random_walk_sqrt_s", u.scale_random_walk_sqrt_s);
@@ -159,6 +163,8 @@ nlohmann::json estimator_settings_to_json(const EstimatorSettings& s) {
             {"innovation_threshold", s.fusion.innovation_threshold},
             {"initial_bias_std_mps2", s.fusion.initial_bias_std_mps2},
             {"bias_random_walk_mps2_sqrt_s", s.fusion.bias_random_walk_mps2_sqrt_s},
+            {"initial_road_gravity_std_mps2", s.fusion.initial_road_gravity_std_mps2},
+            {"road_gravity_random_walk_mps2_sqrt_s", s.fusion.road_gravity_random_walk_mps2_sqrt_s},
             {"initial_scale_std", s.fusion.initial_scale_std},
             {"scale_random_walk_sqrt_s", s.fusion.scale_random_walk_sqrt_s},
             {"initial_vx_std_mps", s.fusion.initial_vx_std_mps},

@@ -62,7 +62,7 @@ TEST(BrushTire, FrictionDerivativeMatchesCentralDifferences) {
 TEST(FusionModel, JacobiansMatchCentralDifferences) {
   const fusion::FusionModel model(test::big_suv());
   fusion::State x;
-  x << 18.0, 0.4, 0.2, 0.03, 0.6;
+  x << 18.0, 0.4, 0.2, 0.03, 0.6, 0.3;
   Measurement m;
   m.yaw_rate_rad_s = 0.3;
   m.ax_mps2 = -0.5;

@@ -7,6 +7,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
+#include <tuple>
 #include <vector>
 
 #include "fusion_test_support.hpp"
@@ -38,11 +40,11 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
   const fusion::FusionModel model(v);
 
   fusion::State x;
-  x << 20.0, 0.0, 0.0, 0.0, 0.85;
+  x << 20.0, 0.0, 0.0, 0.0, 0.85, 0.0;
   fusion::Covariance p = fusion::Covariance::Zero();
   p.diagonal() << std::pow(fs.initial_vx_std_mps, 2), std::pow(fs.initial_vy_std_mps, 2),
       std::pow(fs.initial_bias_std_mps2, 2), std::pow(fs.initial_scale_std, 2),
-      std::pow(fs.initial_friction_std, 2);
+      std::pow(fs.initial_friction_std, 2), std::pow(fs.initial_road_gravity_std_mps2, 2);
   double lambda = 1.0;
   const double t = es.period_s;
 
@@ -89,12 +91,13 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
     fusion::State xn = x;
     xn(kVx) = x(kVx) + t * (m.ax_mps2 + r * x(kVy));
     const double gain = 1.0 / (1.0 + x(kAyScale));
-    xn(kVy) = x(kVy) + t * ((m.ay_mps2 - x(kAyBias)) * gain - r * x(kVx));
+    xn(kVy) = x(kVy) + t * ((m.ay_mps2 - x(kAyBias)) * gain + x(fusion::kRoadGravity) - r * x(kVx));
     fusion::Covariance f = fusion::Covariance::Identity();
     f(kVx, kVy) = t * r;
     f(kVy, kVx) = -t * r;
     f(kVy, kAyBias) = -t * gain;
     f(kVy, kAyScale) = -t * (m.ay_mps2 - x(kAyBias)) * gain * gain;
+    f(kVy, fusion::kRoadGravity) = t;
     fusion::NoiseInput g = fusion::NoiseInput::Zero();
     g(kVx, 0) = -t * x(kVy);
     g(kVx, 1) = -t;
@@ -110,6 +113,7 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
     p(kAyBias, kAyBias) += std::pow(fs.bias_random_walk_mps2_sqrt_s, 2) * t;
     p(kAyScale, kAyScale) += std::pow(fs.scale_random_walk_sqrt_s, 2) * t;
     p(fusion::kFriction, fusion::kFriction) += std::pow(fs.friction_random_walk_sqrt_s, 2) * t;
+    p(fusion::kRoadGravity, fusion::kRoadGravity) += std::pow(fs.road_gravity_random_walk_mps2_sqrt_s, 2) * t;
     x = xn;
   }
 }
@@ -123,7 +127,7 @@ TEST(FusionEkf, TruthIsAFixedPointOnNoiseFreeConsistentData) {
   o.noise = false;
   o.random_walks = false;
   o.duration_s = 20.0;
-  o.initial << 20.0, 0.0, 0.0, 0.0, 0.85;  // the state reset() starts from
+  o.initial << 20.0, 0.0, 0.0, 0.0, 0.85, 0.0;  // the state reset() starts from
   const auto data = test::generate(v, fs, slalom(0.25, 4.0), o);
   FusionEkf ekf(v, base_settings(), fs);
   ekf.reset(test::first_measurement(20.0));
@@ -142,7 +146,7 @@ TEST(FusionEkf, ConvergesOnNoiseFreeConsistentDataFromWrongStart) {
   test::GeneratorOptions o;
   o.noise = false;
   o.duration_s = 60.0;
-  o.initial << 20.0, -0.3, 0.4, 0.04, 0.7;  // filter starts at vy = b = s = 0, µ = 0.85
+  o.initial << 20.0, -0.3, 0.4, 0.04, 0.7, 0.0;  // filter starts at vy = b = s = 0, µ = 0.85
   const auto data = test::generate(v, fs, slalom(0.25, 4.0), o);
   FusionEkf ekf(v, base_settings(), fs);
   ekf.reset(test::first_measurement(20.5));
@@ -188,7 +192,7 @@ TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
     o.seed = derive_stream_seed(7, run, 1);
     o.duration_s = 10.04;
     o.initial << 20.0 + fs.initial_vx_std_mps * init.normal(), fs.initial_vy_std_mps * init.normal(),
-        fs.initial_bias_std_mps2 * init.normal(), fs.initial_scale_std * init.normal(), fs.initial_friction;
+        fs.initial_bias_std_mps2 * init.normal(), fs.initial_scale_std * init.normal(), fs.initial_friction, 0.0;
     const auto data = test::generate(v, fs, slalom(0.1, 4.0), o);
     FusionEkf ekf(v, base_settings(), fs);
     ekf.reset(test::first_measurement(20.0));
@@ -223,7 +227,7 @@ TEST(FusionEkf, ConstantAyBiasDuringSteadyCorneringIsObserved) {
   test::GeneratorOptions o;
   o.duration_s = 10.0;
   o.random_walks = false;
-  o.initial << 20.0, 0.0, 0.3, 0.0, 0.85;
+  o.initial << 20.0, 0.0, 0.3, 0.0, 0.85, 0.0;
   const auto data = test::generate(v, fs, {[](double) { return 0.2; }}, o);
   FusionEkf ekf(v, base_settings(), fs);
   ekf.reset(test::first_measurement(20.0));
@@ -251,7 +255,7 @@ TEST(FusionEkf, BiasAndScaleAreSeparatedOnlyWhenAyVaries) {
   test::GeneratorOptions o;
   o.duration_s = 20.0;
   o.random_walks = false;
-  o.initial << 20.0, 0.0, 0.3, 0.0, 0.85;
+  o.initial << 20.0, 0.0, 0.3, 0.0, 0.85, 0.0;
   {
     const auto data = test::generate(v, fs, {[](double) { return 0.2; }}, o);
     FusionEkf ekf(v, base_settings(), fs);
@@ -260,13 +264,69 @@ TEST(FusionEkf, BiasAndScaleAreSeparatedOnlyWhenAyVaries) {
     const double combined = ekf.state()(kAyBias) + ekf.state()(kAyScale) * 0.2 * 20.0;  // b + s ay
     EXPECT_NEAR(combined, 0.3, 0.03);
   }
-  o.initial << 20.0, 0.0, 0.3, 0.04, 0.85;  // offset and roll-gravity scale together
+  o.initial << 20.0, 0.0, 0.3, 0.04, 0.85, 0.0;  // offset and roll-gravity scale together
   const auto data = test::generate(v, fs, slalom(0.25, 4.0), o);
   FusionEkf ekf(v, base_settings(), fs);
   ekf.reset(test::first_measurement(20.0));
   for (const auto& s : data) ekf.step(s.measurement);
   EXPECT_NEAR(ekf.state()(kAyBias), 0.3, 0.03);
   EXPECT_NEAR(ekf.state()(kAyScale), 0.04, 0.01);
+}
+
+// The in-plane gravity state g_y (a bank): off by default, it stays exactly 0 with a zero row and column
+// in P, whatever the data.
+TEST(FusionEkf, RoadGravityStateOffStaysExactlyZero) {
+  const VehicleParams v = test::big_suv();
+  FusionSettings fs;
+  test::GeneratorOptions o;
+  o.initial << 20.0, 0.1, 0.2, 0.0, 0.85, 0.4;  // a bank in the data
+  const auto data = test::generate(v, fs, slalom(0.2, 4.0), o);
+  FusionEkf ekf(v, base_settings(), fs);
+  ekf.reset(test::first_measurement(20.0));
+  for (const auto& s : data) ekf.step(s.measurement);
+  EXPECT_EQ(ekf.state()(fusion::kRoadGravity), 0.0);
+  EXPECT_EQ(ekf.covariance().row(fusion::kRoadGravity).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(ekf.covariance().col(fusion::kRoadGravity).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// GIVEN noise-free consistent data on a bank (g_y = 0.5 m/s², no sensor offset) with a slalom, WHEN the
+// bank state is off THEN b̂ takes the bank into the tire equation too and v̂y is wrong; WHEN it is on THEN
+// ĝ_y finds the bank, b̂ stays near 0 and v̂y converges. And a true sensor offset is still found as b.
+TEST(FusionEkf, RoadGravityStateTellsABankFromASensorOffsetWhileCornering) {
+  const VehicleParams v = test::big_suv();
+  const auto final_error = [&](const FusionSettings& fs, double bias, double bank) {
+    test::GeneratorOptions o;
+    o.noise = false;
+    o.random_walks = false;
+    o.duration_s = 60.0;
+    o.initial << 20.0, 0.0, bias, 0.0, 0.85, bank;
+    const auto data = test::generate(v, fs, slalom(0.2, 4.0), o);
+    FusionEkf ekf(v, base_settings(), fs);
+    ekf.reset(test::first_measurement(20.0));
+    double worst_vy_last_10s = 0.0;  // over 50-60 s
+    for (const auto& s : data) {
+      ekf.step(s.measurement);
+      if (s.measurement.time_s >= 50.0)
+        worst_vy_last_10s = std::max(worst_vy_last_10s, std::abs(ekf.state()(kVy) - s.truth(kVy)));
+    }
+    return std::make_tuple(worst_vy_last_10s, ekf.state()(kAyBias), ekf.state()(fusion::kRoadGravity));
+  };
+  FusionSettings off;
+  FusionSettings on;
+  on.initial_road_gravity_std_mps2 = 0.5;
+  const auto [vy_off, b_off, g_off] = final_error(off, 0.0, 0.5);
+  const auto [vy_on, b_on, g_on] = final_error(on, 0.0, 0.5);
+  std::printf("bank 0.5: off |vy err| %.4f b %.3f; on |vy err| %.4f b %.3f g %.3f\n", vy_off, b_off, vy_on,
+              b_on, g_on);
+  EXPECT_GT(vy_off, 0.02);
+  EXPECT_LT(vy_on, 0.1 * vy_off);
+  EXPECT_NEAR(g_on, 0.5, 0.02);
+  EXPECT_NEAR(b_on, 0.0, 0.02);
+  const auto [vy_offset, b_offset, g_offset] = final_error(on, 0.3, 0.0);
+  std::printf("offset 0.3: on |vy err| %.4f b %.3f g %.3f\n", vy_offset, b_offset, g_offset);
+  EXPECT_LT(vy_offset, 0.1 * vy_off);
+  EXPECT_NEAR(b_offset, 0.3, 0.02);
+  EXPECT_NEAR(g_offset, 0.0, 0.02);
 }
 
 TEST(FusionEkf, NonFiniteSampleIsHeldAndFlagged) {
@@ -327,7 +387,7 @@ TEST(FusionEkf, ZeroYawRateForSixtySecondsKeepsVyAndFindsTheOffset) {
   test::GeneratorOptions o;
   o.duration_s = 60.0;
   o.random_walks = false;
-  o.initial << 25.0, 0.0, -0.4, 0.0, 0.85;
+  o.initial << 25.0, 0.0, -0.4, 0.0, 0.85, 0.0;
   const auto data = test::generate(v, fs, {[](double) { return 0.0; }}, o);
   FusionEkf ekf(v, base_settings(), fs);
   ekf.reset(test::first_measurement(25.0));
@@ -339,8 +399,12 @@ TEST(FusionEkf, ZeroYawRateForSixtySecondsKeepsVyAndFindsTheOffset) {
   }
   EXPECT_LT(worst_vy, 0.1);
   EXPECT_NEAR(ekf.state()(kAyBias), -0.4, 0.03);
-  // P stays symmetric positive definite.
-  const Eigen::SelfAdjointEigenSolver<fusion::Covariance> eig(ekf.covariance());
+  // P stays symmetric positive definite on the states that are on (g_y is off by default: its row and
+  // column are exactly zero, RoadGravityStateOffStaysExactlyZero).
+  constexpr int kOn = fusion::kRoadGravity;
+  static_assert(kOn == fusion::kStateSize - 1, "the optional state is the last one");
+  const Eigen::Matrix<double, kOn, kOn> active = ekf.covariance().topLeftCorner<kOn, kOn>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kOn, kOn>> eig(active);
   EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
 }
 

@@ -36,7 +36,7 @@ struct Profile {
 };
 
 struct Sample {
-  fusion::State truth;  // [vx, vy, b, s, µ] at step k
+  fusion::State truth;  // [vx, vy, b, s, µ, g_y] at step k
   Measurement measurement;
 };
 
@@ -54,7 +54,7 @@ struct GeneratorOptions {
   std::uint64_t seed = 1;
 };
 
-// Truth and sensors consistent with fusion_model.hpp: vx' = vx + T(ax + r vy), vy' = vy + T(ay − r vx),
+// Truth and sensors consistent with fusion_model.hpp: vx' = vx + T(ax + r vy), vy' = vy + T(ay + g_y − r vx),
 // ay = tire(x)/m + e with Var((1+s) e) = R2(ρ) − σa², ay,m = (1 + s) ay + b + n_ay, r_m = r + n_r, etc.
 inline std::vector<Sample> generate(const VehicleParams& vehicle, const FusionSettings& fs,
                                     const Profile& profile, const GeneratorOptions& o) {
@@ -98,7 +98,7 @@ inline std::vector<Sample> generate(const VehicleParams& vehicle, const FusionSe
     out.push_back(s);
     fusion::State next = x;
     next(fusion::kVx) = x(fusion::kVx) + o.period_s * (ax + r * x(fusion::kVy));
-    next(fusion::kVy) = x(fusion::kVy) + o.period_s * (ay - r * x(fusion::kVx));
+    next(fusion::kVy) = x(fusion::kVy) + o.period_s * (ay + x(fusion::kRoadGravity) - r * x(fusion::kVx));
     if (o.random_walks) {
       next(fusion::kAyBias) += n(fs.bias_random_walk_mps2_sqrt_s * std::sqrt(o.period_s));
       next(fusion::kAyScale) += n(fs.scale_random_walk_sqrt_s * std::sqrt(o.period_s));

@@ -11,7 +11,7 @@
 // averaged normalised innovation (covariance matching: R. K. Mehra, "Approaches to adaptive filtering",
 // IEEE TAC 17(5), 1972).
 //
-// Models: fusion_model.hpp (state x = [vx, vy, b, s, µ], process f, pseudo-measurement h).
+// Models: fusion_model.hpp (state x = [vx, vy, b, s, µ, g_y], process f, pseudo-measurement h).
 // Measurements: y1 = vx,t = vx + v (R1 = σv²), y2 = ay,m = h(x) + v_tire (R2 below).
 // Each step, "current estimator" form as the paper's EKF (eqs 21-24):
 //   1. A sample with a non-finite field: hold x̄, M, flag fault, return the last estimate.
@@ -23,7 +23,7 @@
 //      µ̂ clamped to [min_friction, max_friction].
 //   5. Emit β̂ = atan(v̂y / v̂x).
 //   6. x̄' = f(x̂, u) + C ν2 / S2;
-//      M' = F P Fᵀ + Γ1 Q Γ1ᵀ + diag(0, 0, σb² T, σs² T, σµ² T) − (F K2 Cᵀ + C K2ᵀ Fᵀ + C Cᵀ / S2),
+//      M' = F P Fᵀ + Γ1 Q Γ1ᵀ + diag(0, 0, σb² T, σs² T, σµ² T, σg² T) − (F K2 Cᵀ + C K2ᵀ Fᵀ + C Cᵀ / S2),
 //      symmetrised.
 //      C = Γ1(:, n_ay) σa²: the input noise n_ay is in both the process and v_tire (correlated process
 //      and measurement noise, D. Simon, "Optimal State Estimation", Wiley 2006, §7.1); ignoring it made

@@ -2,20 +2,23 @@
 // The process and measurement models of the fusion EKF (fusion_ekf.hpp), kept apart from the filter so
 // that tests can check them (Jacobians against differences, consistency of generated data).
 //
-// State x = [vx, vy, b, s, µ]: CG velocity in vehicle axes (m/s), lateral accelerometer bias b (m/s²:
-// sensor offset, road bank g sin θ) and lateral accelerometer scale error s (1: the gravity component of
+// State x = [vx, vy, b, s, µ, g_y]: CG velocity in vehicle axes (m/s), lateral accelerometer bias b (m/s²:
+// a sensor offset, in both equations below), lateral accelerometer scale error s (1: the gravity component of
 // body roll, g sin φ ≈ g k_φ ay in steady cornering, reads as a scale on ay). The sensor reads
 //   ay,m = (1 + s) ay + b + n_ay
 // (s multiplies the true ay, which the pseudo-measurement takes from the tire model, never the noisy
 // reading itself: regressing ay,m on ay,m would pull s towards 1.) µ is the tire-road friction of the
 // brush law (Grip et al. 2009 adapt it likewise): unobservable in the linear range, where it does not
 // matter, and observed as the tires approach saturation, where the nominal model is wrong on low µ.
+// g_y (m/s²) is gravity's component in the road plane along the vehicle's y axis (g sin θ on a bank θ):
+// a real force the tires balance, which an accelerometer does not sense (it reads specific force, the
+// tire forces over m), so it enters the kinematics and not the tire pseudo-measurement.
 // Inputs: the measurement (r_m, ax,m, ay,m, δ, vx,t); noise w = [n_r, n_ax, n_ay] as the paper's eq (12).
 //
 // Process, kinematic (paper eqs 6 and 13, forward rectangular rule at T as eqs 18-20):
 //   vx' = vx + T (ax,m + r_m vy)                 − T vy n_r − T n_ax
-//   vy' = vy + T ((ay,m − b)/(1 + s) − r_m vx)   + T vx n_r − T n_ay/(1 + s)
-//   b'  = b + w_b,   s' = s + w_s,   µ' = µ + w_µ  (random walks)
+//   vy' = vy + T ((ay,m − b)/(1 + s) + g_y − r_m vx)   + T vx n_r − T n_ay/(1 + s)
+//   b'  = b + w_b,   s' = s + w_s,   µ' = µ + w_µ,   g_y' = g_y + w_g  (random walks)
 // Tire-model pseudo-measurement (Grip et al., IEEE CSM 29(5) 2009, eq. "ay = (Fyf cos δ + Fyr)/m"):
 //   ay,m = h(x) + v_tire,  h(x) = (1 + s) (Fyf(αf) cos δ + Fyr(αr)) / m + b
 //   αf = atan((vy + a r)/vx) − δ,  αr = atan((vy − b_r r)/vx)   (ISO, ../shared/paper/README.md)
@@ -34,7 +37,8 @@ inline constexpr int kVy = 1;
 inline constexpr int kAyBias = 2;
 inline constexpr int kAyScale = 3;
 inline constexpr int kFriction = 4;
-inline constexpr int kStateSize = 5;
+inline constexpr int kRoadGravity = 5;
+inline constexpr int kStateSize = 6;
 
 // Named indices of the input noise w.
 inline constexpr int kYawRateNoise = 0;

@@ -39,6 +39,12 @@ struct FusionSettings {
   double bias_random_walk_mps2_sqrt_s = 0.02;  // σ of ḃ noise, per √s (bank changes over seconds; tuned)
   double initial_scale_std = 0.02;          // P0 of s (tuned; the Big SUV's g k_φ ≈ 0.08 is still found)
   double scale_random_walk_sqrt_s = 0.002;  // σ of ṡ noise, per √s (tuned)
+  // In-plane gravity g_y (road bank g sin θ): a force the tires balance, so the accelerometer does not
+  // sense it and it enters the kinematics only. Off by default (both 0: g_y stays exactly 0). On a
+  // straight it cannot be told from the offset b, so switching it on trades level-road accuracy for
+  // banked-road accuracy (README "Beyond the paper": 0.1 and 0.02 measured there).
+  double initial_road_gravity_std_mps2 = 0.0;          // P0 of g_y
+  double road_gravity_random_walk_mps2_sqrt_s = 0.0;   // σ of ġ_y noise, per √s
 
   double initial_vx_std_mps = 0.1;  // P0 as the paper's EKF [A]
   double initial_vy_std_mps = 0.1;
