@@ -210,9 +210,9 @@ Estimate FusionEkf::step(const Measurement& m) {
       fusion_.scale_random_walk_sqrt_s * fusion_.scale_random_walk_sqrt_s * settings_.period_s;
   prior_covariance_(fusion::kFriction, fusion::kFriction) +=
       fusion_.friction_random_walk_sqrt_s * fusion_.friction_random_walk_sqrt_s * settings_.period_s;
-  prior_covariance_(fusion::kRoadGravity, fusion::kRoadGravity) += fusion_.road_gravity_random_walk_mps2_sqrt_s *
-                                                                   fusion_.road_gravity_random_walk_mps2_sqrt_s *
-                                                                   settings_.period_s;
+  prior_covariance_(fusion::kRoadGravity, fusion::kRoadGravity) +=
+      fusion_.road_gravity_random_walk_mps2_sqrt_s * fusion_.road_gravity_random_walk_mps2_sqrt_s *
+      settings_.period_s;
   prior_covariance_ = 0.5 * (prior_covariance_ + prior_covariance_.transpose()).eval();
 
   last_ = out;

@@ -219,10 +219,12 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
   std::stable_partition(tree.root_order.begin(), tree.root_order.end(),
                         [&](std::size_t i) { return truths[i].simulation.has_value(); });
   tree.dependents.resize(truths.size());
-  for (std::size_t k = 0; k < scenario_list.size(); ++k) tree.dependents[scenario_list[k]->truth].push_back(k);
+  for (std::size_t k = 0; k < scenario_list.size(); ++k)
+    tree.dependents[scenario_list[k]->truth].push_back(k);
   for (std::size_t slot = 0; slot < mine.size(); ++slot) {
     const PlannedRun& p = plan[mine[slot]];
-    tree.dependents[scenarios.at(p.case_index * points + p.grid_point).truth].push_back(scenario_list.size() + slot);
+    const Scenario& s = scenarios.at(p.case_index * points + p.grid_point);
+    tree.dependents[s.truth].push_back(scenario_list.size() + slot);
   }
   tree.dependent_count = scenario_list.size() + mine.size();
 
@@ -253,7 +255,8 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     record.case_index = p.case_index;
     record.grid_point = p.grid_point;
     record.seed_index = p.seed_index;
-    if (calibration.applied) record.calibration = calibration_result_to_json(calibration, s.run.calibration.mode);
+    if (calibration.applied)
+      record.calibration = calibration_result_to_json(calibration, s.run.calibration.mode);
     if (!t.spun_out)
       record.metrics = run_lockstep(t.at_period, measurements, estimators, s.run.metrics).metrics;
     if (options.progress) {

@@ -135,12 +135,14 @@ TEST(TaskTree, AmongDependentErrorsTheLowestIdWins) {
 
 TEST(TaskTree, EmptyTreesAndRootsWithoutDependentsEnd) {
   int calls = 0;
-  run_task_tree(TaskTree{}, 4, [&](std::size_t) { ++calls; }, [&](std::size_t) { ++calls; });
+  run_task_tree(
+      TaskTree{}, 4, [&](std::size_t) { ++calls; }, [&](std::size_t) { ++calls; });
   EXPECT_EQ(calls, 0);
   TaskTree lonely;
   lonely.root_order = {1, 0, 2};
   lonely.dependents = {{}, {}, {}};
-  run_task_tree(lonely, 8, [&](std::size_t) { ++calls; }, [&](std::size_t) { ++calls; });
+  run_task_tree(
+      lonely, 8, [&](std::size_t) { ++calls; }, [&](std::size_t) { ++calls; });
   EXPECT_EQ(calls, 3);
 }
 

@@ -50,7 +50,8 @@ SweepResults awkward_results() {
       rec.metrics.push_back(m);
     }
     if (run == 1)  // one calibrated run: its object sits first among the record's sorted keys
-      rec.calibration = {{"mode", "auto"}, {"samples", 63}, {"window_end_s", 2.48}, {"yaw_rate_offset_deg_s", -0.0}};
+      rec.calibration = {
+          {"mode", "auto"}, {"samples", 63}, {"window_end_s", 2.48}, {"yaw_rate_offset_deg_s", -0.0}};
     r.runs.push_back(rec);
   }
   for (std::size_t s = 0; s < 4; ++s) {
@@ -136,8 +137,8 @@ TEST(ResultFormats, ResultsCsvHasOneQuotedRowPerRunEstimatorAndMetric) {
   const std::string text = format_results_long_csv(r);
   ASSERT_EQ(text.rfind("# sideslip sweep config: ", 0), 0u);
   const std::vector<std::vector<std::string>> rows = parse_csv(text.substr(text.find('\n') + 1));
-  const std::vector<std::string> header = {"run", "case", "noise_scale", "seed_index", "estimator", "metric",
-                                           "value"};
+  const std::vector<std::string> header = {"run",       "case",   "noise_scale", "seed_index",
+                                           "estimator", "metric", "value"};
   ASSERT_EQ(rows.at(0), header);
   ASSERT_EQ(rows.size(), 1 + r.runs.size() * 2 * long_format_metric_names().size());
   std::size_t row = 1;

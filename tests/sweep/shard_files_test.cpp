@@ -18,8 +18,8 @@ TEST(ShardFiles, OnlyTheNamesOfShardFilesAreFound) {
   fs::remove_all(dir);
   fs::create_directories(dir / "shard_3_of_3.json");  // a directory with a shard's name is not a file
   for (const char* name : {"shard_2_of_12.json", "shard_10_of_12.json", "shard_1_of_2.json.tmp.123",
-                           "shard__of_2.json", "shard_a_of_2.json", "xshard_1_of_2.json", "shard_1_of_2.jsonx",
-                           "shard_1_of_.json", "shard_1_of_2json", "results.json"}) {
+                           "shard__of_2.json", "shard_a_of_2.json", "xshard_1_of_2.json",
+                           "shard_1_of_2.jsonx", "shard_1_of_.json", "shard_1_of_2json", "results.json"}) {
     std::ofstream(dir / name) << "{}";
   }
   const std::vector<std::string> found = find_shard_files({dir.string()});

@@ -17,9 +17,9 @@
 namespace sideslip {
 
 struct TaskTree {
-  std::vector<std::size_t> root_order;                // root ids in the order to start them
-  std::vector<std::vector<std::size_t>> dependents;   // dependents[root id]: dependent ids, in order
-  std::size_t dependent_count = 0;                    // dependent ids are 0 .. dependent_count − 1
+  std::vector<std::size_t> root_order;               // root ids in the order to start them
+  std::vector<std::vector<std::size_t>> dependents;  // dependents[root id]: dependent ids, in order
+  std::size_t dependent_count = 0;                   // dependent ids are 0 .. dependent_count − 1
 };
 
 // Calls run_root(root) for every root and run_dependent(d) for every dependent of a root that succeeded,
@@ -31,9 +31,9 @@ void run_task_tree(const TaskTree& tree, std::size_t jobs, RootFn&& run_root, De
   const std::size_t roots = tree.dependents.size();
   std::mutex mutex;
   std::condition_variable changed;
-  std::size_t next_root = 0;         // position in root_order of the next root to start
+  std::size_t next_root = 0;  // position in root_order of the next root to start
   std::size_t roots_running = 0;
-  std::deque<std::size_t> ready;     // dependents whose root has finished
+  std::deque<std::size_t> ready;  // dependents whose root has finished
   std::size_t error_key = static_cast<std::size_t>(-1);
   std::exception_ptr error;
   const auto fail = [&](std::size_t key) {  // called with the lock held
@@ -83,7 +83,8 @@ void run_task_tree(const TaskTree& tree, std::size_t jobs, RootFn&& run_root, De
     }
   };
 
-  const std::size_t threads = std::max<std::size_t>(1, std::min(jobs, tree.root_order.size() + tree.dependent_count));
+  const std::size_t threads =
+      std::max<std::size_t>(1, std::min(jobs, tree.root_order.size() + tree.dependent_count));
   if (threads == 1) {
     worker();
   } else {
