@@ -103,6 +103,22 @@ TEST(ResultFormats, ResultsJsonHoldsEveryRecordExactly) {
   EXPECT_EQ(j["total_runs"], 8);
 }
 
+// The streamed records of results.json and the records of shard files (record_to_json, metrics_to_json)
+// list the same fields: a field added to one and not the other fails here.
+TEST(ResultFormats, ResultsJsonRecordsAreTheShardRecordsWithCaseAndGrid) {
+  const SweepResults r = awkward_results();
+  const json streamed = json::parse(format_results_json(r));
+  const json shard = json::parse(format_shard_json(r));
+  ASSERT_EQ(streamed["runs"].size(), shard["runs"].size());
+  for (std::size_t i = 0; i < shard["runs"].size(); ++i) {
+    json record = streamed["runs"][i];
+    EXPECT_TRUE(record.contains("case") && record.contains("grid")) << i;
+    record.erase("case");
+    record.erase("grid");
+    EXPECT_EQ(record, shard["runs"][i]) << i;
+  }
+}
+
 // Splits CSV text into rows of cells, honouring quotes ("" inside a quoted cell is one quote).
 std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
   std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
