@@ -12,7 +12,9 @@
 // matter, and observed as the tires approach saturation, where the nominal model is wrong on low µ.
 // g_y (m/s²) is gravity's component in the road plane along the vehicle's y axis (g sin θ on a bank θ):
 // a real force the tires balance, which an accelerometer does not sense (it reads specific force, the
-// tire forces over m), so it enters the kinematics and not the tire pseudo-measurement.
+// tire forces over m), so it enters the kinematics and not the tire pseudo-measurement. The bank as a
+// disturbance of the kinematic lateral model, estimated beside the states: Ryu & Gerdes, "Estimation of
+// vehicle roll and road bank angle", ACC 2004; Kim, Lee & Choi, Proc. IMechE D 226(6), 2012.
 // Inputs: the measurement (r_m, ax,m, ay,m, δ, vx,t); noise w = [n_r, n_ax, n_ay] as the paper's eq (12).
 //
 // Process, kinematic (paper eqs 6 and 13, forward rectangular rule at T as eqs 18-20):
