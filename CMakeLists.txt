@@ -55,9 +55,41 @@ add_custom_target(sideslip_version_header
 add_dependencies(sideslip_core sideslip_version_header)
 target_include_directories(sideslip_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
+# Where `cmake --install` puts the shipped data; the tool looks there after the current directory
+# (formats/data_files.hpp). Only that source sees the path, so a new prefix rebuilds one file.
+include(GNUInstallDirs)
+set(SIDESLIP_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/sideslip)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/formats/data_files.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SIDESLIP_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/sideslip\"")
+
 file(GLOB SIDESLIP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sideslip ${SIDESLIP_CLI_SOURCES})
 target_link_libraries(sideslip PRIVATE sideslip_core CLI11::CLI11)
+
+# Install (README "Install"): the binary; configs, shipped maneuvers, measured laps (with their licence
+# notice), examples and the plot script under share/sideslip; the bash completion where bash-completion
+# looks; the documents under share/doc/sideslip.
+install(TARGETS sideslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs data examples DESTINATION ${SIDESLIP_DATA_SUBDIR})
+install(PROGRAMS scripts/plot DESTINATION ${SIDESLIP_DATA_SUBDIR}/scripts)
+install(FILES scripts/sideslip-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME sideslip)
+install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+
+# `cpack -G DEB` in the build directory: a Debian package of the same install, depending on the
+# Debian packages the binary links (found by dpkg-shlibdeps) and suggesting the plot script's.
+set(CPACK_PACKAGE_NAME sideslip)
+set(CPACK_PACKAGE_VENDOR "sideslip developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Evaluate vehicle sideslip-angle estimators on recorded maneuvers")
+set(CPACK_PACKAGE_CONTACT "sideslip developers")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # dpkg-shlibdeps (dpkg-dev) finds the libraries it links
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-matplotlib, python3-numpy")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)
 
 if(SIDESLIP_BUILD_TESTS)
   enable_testing()

@@ -20,6 +20,7 @@
 #include "sideslip/eval/stiffness_identification.hpp"
 #include "sideslip/eval/time_window.hpp"
 #include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/formats/maneuver_csv.hpp"
 #include "sideslip/reports/identification_report.hpp"
@@ -58,12 +59,9 @@ void identify(const IdentifyOptions& o) {
         "sideslip (vy or beta) in the log",
         o.config.value_or("config")));
   }
-  if (!std::filesystem::exists(config.vehicle_path)) {
-    throw InputError(fmt::format(
-        "{}: vehicle file not found (pass --vehicle, or run from the repository root)", config.vehicle_path));
-  }
-  const nlohmann::json vehicle_json = parse_json_file(config.vehicle_path);
-  const VehicleParams vehicle = vehicle_from_json(vehicle_json, config.vehicle_path).params;
+  const std::string vehicle_path = require_input_file(config.vehicle_path, "vehicle file");
+  const nlohmann::json vehicle_json = parse_json_file(vehicle_path);
+  const VehicleParams vehicle = vehicle_from_json(vehicle_json, vehicle_path).params;
 
   // The run config's window (key 'window'), --from/--to replacing its bounds as in `sideslip run`; the
   // derivative and the peak |ay| see only the samples inside.

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "console.hpp"
+#include "sideslip/error.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/reports/sweep_output.hpp"
 #include "sideslip/sweep/sweep_results.hpp"
@@ -22,6 +23,14 @@ struct MergeArgs {
 
 void run_merge(const MergeArgs& args) {
   const std::vector<std::string> files = find_shard_files(args.dirs);
+  if (files.empty()) {
+    std::vector<std::string> quoted;
+    for (const std::string& dir : args.dirs) quoted.push_back("'" + dir + "'");
+    throw InputError(
+        fmt::format("merge: no shard files (shard_K_of_N.json, written by `sideslip sweep "
+                    "--shard K/N`) in {}",
+                    fmt::join(quoted, ", ")));
+  }
   std::vector<SweepResults> shards;
   for (const std::string& f : files) shards.push_back(parse_shard_json(parse_json_file(f), f));
   const std::size_t count = shards.size();

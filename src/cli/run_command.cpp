@@ -20,6 +20,7 @@
 #include "sideslip/estimators/estimator_factory.hpp"
 #include "sideslip/eval/run_pipeline.hpp"
 #include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/reports/run_report.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/units.hpp"
@@ -100,13 +101,7 @@ RunConfig effective_config(const RunOptions& o) {
 }
 
 VehicleParams load_vehicle(const std::string& path) {
-  if (!std::filesystem::exists(path)) {
-    throw InputError(
-        fmt::format("{}: vehicle file not found (the default is relative to the current "
-                    "directory: run from the repository root or pass --vehicle)",
-                    path));
-  }
-  return load_vehicle_file(path).params;
+  return load_vehicle_file(require_input_file(path, "vehicle file")).params;
 }
 
 void run(const RunOptions& o) {
@@ -117,16 +112,18 @@ void run(const RunOptions& o) {
     return;
   }
   if (o.file.empty()) throw InputError("run: a maneuver file is required (sideslip run FILE.csv)");
+  // A relative name not in the current directory may be one of the installed data (data_files.hpp).
+  const std::string file = locate_input_file(o.file);
   // Every file the command reads: the trace may never be one of them (formats/atomic_file.hpp).
-  std::vector<std::string> inputs = {o.file, config.vehicle_path};
-  if (o.config) inputs.push_back(*o.config);
+  std::vector<std::string> inputs = {file, locate_input_file(config.vehicle_path)};
+  if (o.config) inputs.push_back(locate_input_file(*o.config));
   if (o.trace) check_output_target(*o.trace, inputs);
   const VehicleParams vehicle = load_vehicle(config.vehicle_path);
 
   // Build the estimators first: an unknown id or bad setting is reported before any file is read.
   EstimatorSet estimators(config, vehicle);
   const TruthAtPeriod truth =
-      read_truth(o.file, config, vehicle, o.from_s || o.to_s ? "--from/--to" : "key 'window'");
+      read_truth(file, config, vehicle, o.from_s || o.to_s ? "--from/--to" : "key 'window'");
   const Trace& truth_at_T = truth.at_period.trace;
   // A step is scored when t − t0 ≥ the settling time (eval/runner.cpp): none would be scored, and every
   // metric would read 0.000, when the maneuver is not longer than that.
@@ -134,24 +131,24 @@ void run(const RunOptions& o) {
   if (scored_span_s < config.metrics.settling_time_s) {
     throw InputError(fmt::format(
         "{}key 'metrics.settling_time_s': {} s leaves no scored step: the maneuver {} lasts {} s at T",
-        o.config ? *o.config + ": " : std::string(), config.metrics.settling_time_s, o.file, scored_span_s));
+        o.config ? *o.config + ": " : std::string(), config.metrics.settling_time_s, file, scored_span_s));
   }
   for (const TimeGap& gap : truth.accepted_gaps) {
     print_log(fmt::format(
         "sideslip: warning: {}:{}: hole in the time column of {:.6g} s after t = {:.6g} s, bridged by "
         "interpolation (input.time_gaps = accept)\n",
-        o.file, gap.line, gap.gap_s, gap.from_s));
+        file, gap.line, gap.gap_s, gap.from_s));
   }
   print_log(fmt::format("sideslip: {}: {} rows{}, {} steps at T = {} s ({}), speed source {}, seed {}\n",
-                        o.file, truth.file_rows, window_note(truth.at_period, config.window),
-                        truth_at_T.size(), config.estimators.period_s,
+                        file, truth.file_rows, window_note(truth.at_period, config.window), truth_at_T.size(),
+                        config.estimators.period_s,
                         truth.at_period.method == ResampleMethod::kDecimation ? "decimated" : "interpolated",
                         to_string(resolve_speed_source(truth_at_T, config.sensors)), config.seed));
 
   std::optional<TraceRecorder> recorder;
   if (o.trace) recorder.emplace(truth_at_T, config.estimator_ids);
   const RunOutcome outcome = run_pipeline(truth.at_period, vehicle, config, estimators, /*seed_index=*/0,
-                                          o.file, recorder ? &*recorder : nullptr);
+                                          file, recorder ? &*recorder : nullptr);
   const CalibrationResult& calibration = outcome.calibration;
   const RunResult& result = outcome.result;
   if (calibration.applied) {
@@ -165,7 +162,7 @@ void run(const RunOptions& o) {
   if (recorder) write_file_atomically(*o.trace, recorder->to_csv(config_json), inputs);
 
   if (o.format == "json") {
-    std::string json = format_results_json(o.file, config_json, vehicle_to_json(vehicle), result.metrics);
+    std::string json = format_results_json(file, config_json, vehicle_to_json(vehicle), result.metrics);
     if (calibration.applied) {
       // The chosen window and the offsets, beside the results (key "calibration", sorted as the rest).
       nlohmann::json j = nlohmann::json::parse(json);

@@ -13,6 +13,7 @@
 #include "sideslip/config/sim_vehicle_json.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/maneuver_csv_writer.hpp"
 #include "sideslip/sim/maneuver.hpp"
 #include "sideslip/sim/sim_vehicle.hpp"
@@ -39,14 +40,6 @@ struct SimulateArgs {
   std::string output;
 };
 
-void require_file(const std::string& path, const std::string& what) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw InputError(
-        fmt::format("{}: {} not found (relative paths are resolved against the current directory {})", path,
-                    what, std::filesystem::current_path().string()));
-  }
-}
-
 void run_simulate(const SimulateArgs& args) {
   if (!(args.speed_kmh > 0.0 && args.speed_kmh <= 300.0)) {
     throw InputError(fmt::format("--speed-kmh: {} is not in (0, 300]", args.speed_kmh));
@@ -60,14 +53,14 @@ void run_simulate(const SimulateArgs& args) {
   side(args.mu_left_given, args.mu_left, "--mu-left", surface.mu_left);
   side(args.mu_right_given, args.mu_right, "--mu-right", surface.mu_right);
 
-  const std::string maneuver_path = args.maneuver_config.empty()
-                                        ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
-                                        : args.maneuver_config;
-  require_file(args.vehicle, "vehicle file");
-  require_file(maneuver_path, "maneuver config");
-  const std::vector<std::string> inputs = {args.vehicle, maneuver_path};
+  const std::string vehicle_path = require_input_file(args.vehicle, "vehicle file");
+  const std::string maneuver_path = require_input_file(
+      args.maneuver_config.empty() ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
+                                   : args.maneuver_config,
+      "maneuver config");
+  const std::vector<std::string> inputs = {vehicle_path, maneuver_path};
   check_output_target(args.output, inputs);
-  const sim::SimVehicle vehicle = sim::load_sim_vehicle(args.vehicle);
+  const sim::SimVehicle vehicle = sim::load_sim_vehicle(vehicle_path);
   const sim::ManeuverSpec maneuver = sim::load_maneuver(maneuver_path);
 
   if (const std::string why = sim::integration_step_problem(args.integration_step_s, maneuver.duration_s);

@@ -17,7 +17,6 @@
 #include "sideslip/reports/sweep_output.hpp"
 #include "sideslip/sweep/sweep.hpp"
 #include "sideslip/sweep/sweep_config.hpp"
-#include "sideslip/reports/sweep_output.hpp"
 #include "whole_number_flag.hpp"
 
 namespace sideslip::cli {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sideslip/error.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/message_text.hpp"
 #include "sideslip/formats/text_file.hpp"
 
@@ -121,7 +122,8 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& source)
 }
 
 nlohmann::json parse_json_file(const std::string& path) {
-  return parse_json_text(read_text_file(path, kMaxJsonFileBytes), path);
+  const InputFile file = read_input_file(path, kMaxJsonFileBytes);
+  return parse_json_text(file.text, file.path);
 }
 
 JsonObjectReader::JsonObjectReader(const nlohmann::json& object, std::string source, std::string path)

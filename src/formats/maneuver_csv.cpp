@@ -13,9 +13,10 @@
 
 #include "sideslip/error.hpp"
 #include "sideslip/formats/closest_names.hpp"
-#include "sideslip/formats/vbo_reader.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/message_text.hpp"
 #include "sideslip/formats/text_file.hpp"
+#include "sideslip/formats/vbo_reader.hpp"
 
 namespace sideslip {
 namespace {
@@ -220,10 +221,10 @@ ManeuverTable parse_maneuver_csv(std::string_view text, const std::string& sourc
 }
 
 ManeuverTable read_maneuver_table(const std::string& path, std::uint64_t max_bytes) {
-  const std::string text = read_text_file(path, max_bytes);
+  const InputFile file = read_input_file(path, max_bytes);
   // A VBOX log is recognised by its content (formats/vbo_reader.hpp), whatever the file is called.
-  if (looks_like_vbo(text)) return parse_vbo(text, path);
-  return parse_maneuver_csv(text, path);
+  if (looks_like_vbo(file.text)) return parse_vbo(file.text, file.path);
+  return parse_maneuver_csv(file.text, file.path);
 }
 
 namespace {

@@ -9,6 +9,7 @@
 
 #include "sideslip/eval/result_json.hpp"
 #include "sideslip/units.hpp"
+#include "sideslip/version.hpp"
 
 namespace sideslip {
 namespace {
@@ -93,7 +94,9 @@ void TraceRecorder::on_step(std::size_t k, const Measurement& measurement,
 }
 
 std::string TraceRecorder::to_csv(const nlohmann::json& config) const {
-  std::string out = fmt::format("# sideslip run config: {}\n", config.dump());
+  // One comment line (readers skip it): the tool's version and commit, then the config of the run.
+  std::string out =
+      fmt::format("# sideslip {} (commit {}) run config: {}\n", version(), git_commit(), config.dump());
   out +=
       "time_s,beta_true_deg,vx_true_mps,vy_true_mps,yaw_rate_m_deg_s,ax_m_mps2,ay_m_mps2,steer_m_deg,speed_m_"
       "mps";

@@ -1,4 +1,5 @@
 // End-to-end: the real `sideslip` executable on the shipped files, through the shell.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "sideslip/version.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {
@@ -112,7 +114,11 @@ TEST_F(RunCommand, CsvFormatAndTraceFile) {
   EXPECT_EQ(o.out.rfind("estimator,max_abs_deg,mean_abs_deg,rms_deg,bias_deg,p95_abs_deg,", 0), 0u);
   EXPECT_EQ(std::count(o.out.begin(), o.out.end(), '\n'), 4);
   const std::string t = slurp(trace);
-  EXPECT_EQ(t.rfind("# sideslip run config: {", 0), 0u);
+  // The provenance first: the tool's version and commit, then the run's config.
+  EXPECT_EQ(t.rfind(fmt::format("# sideslip {} (commit {}) run config: {{", sideslip::version(),
+                                sideslip::git_commit()),
+                    0),
+            0u);
   EXPECT_NE(t.find("\ntime_s,beta_true_deg,"), std::string::npos);
   EXPECT_NE(t.find(",beta_ekf_deg,fallback_ekf,"), std::string::npos);
   EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 2 + 201);
@@ -196,7 +202,8 @@ TEST_F(RunCommand, BadInputConfigKeysVehicleAndFlags) {
   expect_bad_input("run '" + kFile01 + "' --vehicle '" + kVehicle + "' --config '" + c + "'",
                    c + ": key 'estimators.ekf.speed_nosie_mps': unknown key");
   const std::string v = write("v.json", R"({"mass_kg": -1})");
-  expect_bad_input("run '" + kFile01 + "' --vehicle '" + v + "'", v + ": key 'mass_kg': -1 is outside the physical range");
+  expect_bad_input("run '" + kFile01 + "' --vehicle '" + v + "'",
+                   v + ": key 'mass_kg': -1 is outside the physical range");
   const std::string ids = write("ids.json", R"({"estimators": {"ids": ["ekf", "kalman9"]}})");
   expect_bad_input("run '" + kFile01 + "' --vehicle '" + kVehicle + "' --config '" + ids + "'", "kalman9");
   expect_bad_input("run '" + kFile01 + "' --vehicle '" + kVehicle + "' --noise loud", "--noise");

@@ -1,5 +1,6 @@
 #include "sideslip/eval/runner.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "sideslip/reports/run_report.hpp"
 #include "sideslip/units.hpp"
+#include "sideslip/version.hpp"
 
 namespace sideslip {
 namespace {
@@ -125,12 +127,15 @@ TEST(Runner, TraceRecorderWritesOneRowPerStep) {
   TraceRecorder recorder(f.truth, {"a", "b"});
   run_lockstep(f.truth, f.measurements, estimators, {}, &recorder);
   const std::string csv = recorder.to_csv({{"seed", 1}});
-  EXPECT_EQ(csv.rfind("# sideslip run config: {\"seed\":1}\n"
-                      "time_s,beta_true_deg,vx_true_mps,vy_true_mps,yaw_rate_m_deg_s,ax_m_mps2,ay_m_mps2,"
-                      "steer_m_deg,speed_m_mps,beta_a_deg,fallback_a,gated_a,fault_a,beta_b_deg,fallback_b,"
-                      "gated_b,fault_b\n",
-                      0),
-            0u)
+  const std::string header = fmt::format("# sideslip {} (commit {}) run config: ", version(), git_commit());
+  EXPECT_EQ(
+      csv.rfind(header +
+                    "{\"seed\":1}\n"
+                    "time_s,beta_true_deg,vx_true_mps,vy_true_mps,yaw_rate_m_deg_s,ax_m_mps2,ay_m_mps2,"
+                    "steer_m_deg,speed_m_mps,beta_a_deg,fallback_a,gated_a,fault_a,beta_b_deg,fallback_b,"
+                    "gated_b,fault_b\n",
+                0),
+      0u)
       << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
   EXPECT_NE(csv.find("\n0.040000,1,20,"), std::string::npos) << csv;

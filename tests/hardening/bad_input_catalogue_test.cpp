@@ -336,8 +336,8 @@ const std::vector<BadInput>& catalogue() {
        "unknown option '--speed-kmph' for 'simulate'; did you mean '--speed-kmh'\\?"},
       {"FlagJobsZero",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"sweep", kSourceDir + "/configs/paper.json", "--jobs", "0", "--out",
-                                         (d / "out").string()};
+         return std::vector<std::string>{
+             "sweep", kSourceDir + "/configs/paper.json", "--jobs", "0", "--out", (d / "out").string()};
        },
        "--jobs must be >= 1 \\(got 0\\)"},
       {"FlagSeedEmpty",
@@ -358,7 +358,41 @@ const std::vector<BadInput>& catalogue() {
        [](const ScratchDir& d) {
          return std::vector<std::string>{"run", kGoodCsv, "--vehicle", (d / "v.json").string()};
        },
-       "v\\.json: vehicle file not found"},
+       "v\\.json: vehicle file not found \\(an absolute path\\)"},
+      {"FlagRelativeVehicleMissingSaysWhereItLooked",
+       [](const ScratchDir&) {
+         return std::vector<std::string>{"run", kGoodCsv, "--vehicle", "configs/vehicles/no_such_car.json"};
+       },
+       "configs/vehicles/no_such_car\\.json: vehicle file not found \\(looked in the current directory "
+       "\\(.*\\).* and the install prefix \\(.*share/sideslip\\)\\)"},
+      {"FlagManeuverConfigMissingSaysWhereItLooked",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"simulate",
+                                         "--maneuver",
+                                         "dlc",
+                                         "--maneuver-config",
+                                         "configs/maneuvers/no_such_maneuver.json",
+                                         "--speed-kmh",
+                                         "80",
+                                         "-o",
+                                         (d / "sim.csv").string()};
+       },
+       "configs/maneuvers/no_such_maneuver\\.json: maneuver config not found \\(looked in the current "
+       "directory"},
+      {"FlagRunFileMissingSaysWhereItLooked",
+       [](const ScratchDir&) {
+         return std::vector<std::string>{"run", "data/maneuvers/no_such_file.csv"};
+       },
+       "data/maneuvers/no_such_file\\.csv: cannot open file: No such file or directory \\(looked in the "
+       "current "
+       "directory"},
+      {"MergeWithoutShardsNamesTheFolder",
+       [](const ScratchDir& d) {
+         fs::create_directories(d / "empty");
+         return std::vector<std::string>{"merge", (d / "empty").string()};
+       },
+       "merge: no shard files \\(shard_K_of_N\\.json, written by `sideslip sweep --shard K/N`\\) in "
+       "'.*/empty'"},
       {"SimulateSpeedNotANumber",
        [](const ScratchDir& d) {
          return std::vector<std::string>{

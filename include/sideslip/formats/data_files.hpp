@@ -1,0 +1,45 @@
+#pragma once
+// Where an input named by a relative path is found: the current directory first, then the shipped
+// data of an installed tool (configs/, data/ under share/sideslip), so that the built-in defaults
+// (configs/vehicles/big_suv.json, configs/maneuvers/<name>.json) and the shipped configs and
+// maneuvers work from any directory (README "Install").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sideslip {
+
+// The data directories, in the order they are searched after the current directory:
+//   1. $SIDESLIP_DATA_DIR, when set and not empty;
+//   2. <directory of the executable>/../share/sideslip (an install moved or made with --prefix);
+//   3. the install prefix's data directory the tool was built for (CMAKE_INSTALL_FULL_DATADIR/sideslip).
+// Each one appears once; directories that do not exist are kept (the message lists them as searched).
+struct DataDirectory {
+  std::string path;
+  std::string origin;  // "SIDESLIP_DATA_DIR", "beside the executable", "the install prefix"
+};
+std::vector<DataDirectory> data_directories();
+
+// `path` itself when it is absolute or names something relative to the current directory; otherwise
+// the first data directory holding it (DIR/path); otherwise `path` unchanged (the reader's error then
+// says where it looked, see looked_in).
+std::string locate_input_file(const std::string& path);
+
+// "looked in the current directory (/tmp/x), SIDESLIP_DATA_DIR (/opt/d) and the install prefix
+// (/usr/local/share/sideslip)": for the message of a relative path that was found nowhere.
+std::string looked_in();
+
+// locate_input_file for an input that must exist before anything runs: the path found, or InputError
+// "PATH: WHAT not found (looked in …)", e.g. WHAT = "vehicle file".
+std::string require_input_file(const std::string& path, const std::string& what);
+
+// An input file read through the lookup above: its bytes and the path they came from (for messages).
+// A relative path found nowhere gives InputError "PATH: cannot open file: No such file or directory
+// (looked in …)"; every other failure is read_text_file's (formats/text_file.hpp).
+struct InputFile {
+  std::string path;
+  std::string text;
+};
+InputFile read_input_file(const std::string& path, std::uint64_t max_bytes);
+
+}  // namespace sideslip
