@@ -41,7 +41,7 @@ _sideslip() {
   local values=""
   case $prev in
     --noise) values="paper none" ;;
-    --format) values="table json csv" ;;
+    --format) if [[ $command == identify ]]; then values="table json"; else values="table json csv"; fi ;;
     --estimators) values="aoki fw ekf fusion ukf" ;;
     --mu) values="high low split" ;;
     --maneuver)

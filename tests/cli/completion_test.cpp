@@ -60,6 +60,21 @@ TEST_F(Completion, CompletesFlagsAndTheirValues) {
   EXPECT_EQ(complete({"sideslip", "simulate", "--maneuver", "sl"}), std::set<std::string>{"slalom"});
 }
 
+// The values offered for --format are the set `sideslip COMMAND --help` gives ("--format TEXT:{a,b}").
+TEST_F(Completion, OffersExactlyTheFormatsOfEachCommand) {
+  for (const std::string command : {"run", "identify"}) {
+    const Outcome help = sideslip(command + " --help");
+    ASSERT_EQ(help.code, 0) << help.err;
+    const std::size_t flag = help.out.find("--format TEXT:{");
+    ASSERT_NE(flag, std::string::npos) << command << ":\n" << help.out;
+    const std::size_t open = help.out.find('{', flag), close = help.out.find('}', open);
+    std::set<std::string> formats;
+    std::istringstream list(help.out.substr(open + 1, close - open - 1));
+    for (std::string f; std::getline(list, f, ',');) formats.insert(f);
+    EXPECT_EQ(complete({"sideslip", command, "--format", ""}), formats) << command;
+  }
+}
+
 // Every flag `sideslip COMMAND --help` lists is offered for COMMAND, and nothing else.
 TEST_F(Completion, OffersExactlyTheFlagsOfEachCommand) {
   for (const std::string command : {"run", "simulate", "sweep", "merge", "identify"}) {
