@@ -21,6 +21,15 @@
 namespace sideslip {
 namespace {
 
+// The columns the file has, closest first, and where to map other names: a logger's file read without
+// a config fails here first (README "Other logs: the column map").
+std::string missing_column_help(std::span<const std::string> names,
+                                std::span<const std::string_view> wanted) {
+  return file_columns_hint(names, wanted) +
+         "; a log with other column names is read through a run config's \"columns\" map (README \"Other "
+         "logs: the column map\")";
+}
+
 struct Cell {
   std::string text;    // trimmed, quotes removed ("" inside quotes is one ")
   std::size_t column;  // 1-based character column of the cell's first character
@@ -303,7 +312,8 @@ class SiColumns {
   InputError missing(std::string_view column, std::string_view why) const {
     const std::string_view wanted[] = {column};
     return InputError(fmt::format("{}: missing required column '{}'{}{}", table_.source,
-                                  quoted_for_message(column), why, file_columns_hint(table_.names, wanted)));
+                                  quoted_for_message(column), why,
+                                  missing_column_help(table_.names, wanted)));
   }
 
  private:
@@ -385,7 +395,7 @@ Trace trace_from_table(const ManeuverTable& table, const ColumnMap& map, const V
     const std::string_view wanted[] = {map[Signal::kVy].column, map[Signal::kBeta].column};
     throw InputError(fmt::format("{}: missing required column: '{}' or '{}' (lateral velocity or sideslip){}",
                                  table.source, map[Signal::kVy].column, map[Signal::kBeta].column,
-                                 file_columns_hint(table.names, wanted)));
+                                 missing_column_help(table.names, wanted)));
   }
   const std::size_t n = no_reference ? 0 : t.size();
   if (!vy && !no_reference) {
@@ -425,7 +435,7 @@ Trace trace_from_table(const ManeuverTable& table, const ColumnMap& map, const V
         fmt::format("{}: missing required column: '{}'/'{}' (road-wheel angles) or '{}' "
                     "(steering wheel){}",
                     table.source, map[Signal::kSteerFrontLeft].column, map[Signal::kSteerFrontRight].column,
-                    map[Signal::kSteeringWheel].column, file_columns_hint(table.names, wanted)));
+                    map[Signal::kSteeringWheel].column, missing_column_help(table.names, wanted)));
   }
 
   constexpr Signal kWheels[4] = {Signal::kWheelFrontLeft, Signal::kWheelFrontRight, Signal::kWheelRearLeft,

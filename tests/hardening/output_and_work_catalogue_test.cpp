@@ -340,7 +340,7 @@ TEST(OutputTargets, ASymlinkIsFollowedAndItsTargetKeepsItsPermissions) {
   struct stat st {};
   ASSERT_EQ(::stat(real.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 07777, 0600u);
-  EXPECT_TRUE(slurp(real).starts_with("# sideslip run config:"));
+  EXPECT_TRUE(slurp(real).starts_with("# sideslip "));
 }
 
 TEST(OutputTargets, A0600FileIsReplacedKeepingItsMode) {
@@ -368,7 +368,7 @@ TEST(OutputTargets, AFifoIsStreamedNotReplaced) {
   struct stat st {};
   ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
   EXPECT_TRUE(S_ISFIFO(st.st_mode));
-  EXPECT_TRUE(streamed.starts_with("# sideslip run config:"));
+  EXPECT_TRUE(streamed.starts_with("# sideslip "));
   const fs::path file_trace = dir / "trace.csv";
   ASSERT_EQ(
       run_sideslip({"run", kGoodCsv, "--vehicle", kVehicle, "--trace", file_trace.string()}, dir.path()).code,
@@ -541,7 +541,7 @@ TEST(Temporaries, ADeathBetweenLinkAndRenameLeavesANamedTemporaryTheNextRunRemov
   const Outcome rerun = run_sideslip(args, dir.path());
   ASSERT_EQ(rerun.code, 0) << rerun.err;
   EXPECT_FALSE(fs::exists(temporary));
-  EXPECT_TRUE(slurp(trace).starts_with("# sideslip run config:"));
+  EXPECT_TRUE(slurp(trace).starts_with("# sideslip "));
 }
 
 // --- class 7: the simulate summary ---

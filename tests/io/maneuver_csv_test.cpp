@@ -136,7 +136,10 @@ TEST(ManeuverCsvErrors, MissingRequiredColumn) {
   const std::string text = "Time, Vx, Vy, Ax, Ay, Steer_SW\n0, 36, 0, 0, 0, 0\n";
   EXPECT_EQ(
       error_of([&] { trace_from_table(parse_maneuver_csv(text, "c.csv"), carsim_column_map(), suv()); }),
-      "c.csv: missing required column 'AVz' (the file has: 'Vx', 'Vy', 'Ax', 'Ay', 'Time', 'Steer_SW')");
+      "c.csv: missing required column 'AVz' (the file has: 'Vx', 'Vy', 'Ax', 'Ay', 'Time', 'Steer_SW'); a "
+      "log with "
+      "other column names is read through a run config's \"columns\" map (README \"Other logs: the column "
+      "map\")");
   const std::string no_steer = "Time, Vx, Vy, AVz, Ax, Ay\n0, 36, 0, 0, 0, 0\n";
   EXPECT_NE(error_of([&] {
               trace_from_table(parse_maneuver_csv(no_steer, "c.csv"), carsim_column_map(), suv());

@@ -182,7 +182,8 @@ TEST(VboReader, MissingMappedChannelListsTheFileChannelsClosestFirst) {
   map[Signal::kYawRate] = {"YawRate", "deg/s"};
   EXPECT_EQ(error_of([&] { trace_from_table(t, map, suv()); }),
             "c.vbo: missing required column 'YawRate' (the file has: 'Yaw_Rate', 'sats', 'lat', 'time', "
-            "'long', 'velocity', 'Slip_Angle')");
+            "'long', 'velocity', 'Slip_Angle'); a log with other column names is read through a run config's "
+            "\"columns\" map (README \"Other logs: the column map\")");
 }
 
 TEST(VboReader, BadInputNamesFileAndLine) {
@@ -275,7 +276,8 @@ TEST(EstimateOnly, AMapWithoutBetaAndVyGivesATraceWithoutReference) {
   EXPECT_EQ(
       error_of([&] { trace_from_table(parse_maneuver_csv(text, "p.csv"), carsim_column_map(), suv()); }),
       "p.csv: missing required column: 'Vy' or 'Beta' (lateral velocity or sideslip) (the file has: "
-      "'Vx', 'Ay', 'AVz', 'Ax', 'Time', 'Steer_SW')");
+      "'Vx', 'Ay', 'AVz', 'Ax', 'Time', 'Steer_SW'); a log with other column names is read through a run "
+      "config's \"columns\" map (README \"Other logs: the column map\")");
 }
 
 }  // namespace
