@@ -42,7 +42,7 @@ _sideslip() {
   case $prev in
     --noise) values="paper none" ;;
     --format) if [[ $command == identify ]]; then values="table json"; else values="table json csv"; fi ;;
-    --estimators) values="aoki fw ekf fusion ukf" ;;
+    --estimators) values="aoki fw ekf fusion" ;;
     --mu) values="high low split" ;;
     --maneuver)
       values="dlc slalom constant_steer constant_steer_mild constant_steer_limit sine_steer sine_steer_mild"

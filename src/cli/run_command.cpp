@@ -195,7 +195,7 @@ void add_run_command(CLI::App& app) {
       ->check(seed_fits_64_bits())
       ->check(whole_number_at_least("--seed", 0));
   cmd->add_option("--estimators", options->estimators,
-                  "Comma-separated estimator ids to run, in output order (aoki,fw,ekf,fusion,ukf); "
+                  "Comma-separated estimator ids to run, in output order (aoki,fw,ekf,fusion); "
                   "overrides estimators.ids");
   cmd->add_option("--format", options->format, "Output: table (default), json or csv")
       ->check(CLI::IsMember({"table", "json", "csv"}));

@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <string>
 
 #include "sideslip/estimators/estimator_factory.hpp"
@@ -190,18 +190,14 @@ EstimatorSettings estimator_settings_from_json(JsonObjectReader& r, EstimatorSet
     u.consistency_window_s = f->positive_number_or("consistency_window_s", u.consistency_window_s);
     u.consistency_probability = f->positive_number_or("consistency_probability", u.consistency_probability);
     if (!(u.consistency_probability > 0.5 && u.consistency_probability < 1.0))
-      f->fail("consistency_probability", fmt::format("must be in (0.5, 1) (got {})", u.consistency_probability));
+      f->fail("consistency_probability",
+              fmt::format("must be in (0.5, 1) (got {})", u.consistency_probability));
     u.initial_vx_std_mps = f->positive_number_or("initial_vx_std_mps", u.initial_vx_std_mps);
     u.initial_vy_std_mps = f->positive_number_or("initial_vy_std_mps", u.initial_vy_std_mps);
     f->finish();
   }
-  if (auto u = r.object("ukf")) {
-    s.ukf.alpha = u->positive_number_or("alpha", s.ukf.alpha);
-    s.ukf.beta = u->non_negative_number_or("beta", s.ukf.beta);
-    s.ukf.kappa = u->number_or("kappa", s.ukf.kappa);
-    if (!(2.0 + s.ukf.kappa > 0.0)) u->fail("kappa", fmt::format("must be > -2 (got {})", s.ukf.kappa));
-    u->finish();
-  }
+  if (r.has("ukf"))
+    r.fail("ukf", "the ukf estimator was removed in 0.2.0 (it equalled ekf): delete this block");
   if (auto x = r.object("external")) external_from_json(*x, r.value("external"), s);
   if (auto x = r.object("recorded")) recorded_from_json(*x, r.value("recorded"), s);
   return s;
@@ -259,8 +255,7 @@ nlohmann::json estimator_settings_to_json(const EstimatorSettings& s) {
             {"consistency_window_s", s.fusion.consistency_window_s},
             {"consistency_probability", s.fusion.consistency_probability},
             {"initial_vx_std_mps", s.fusion.initial_vx_std_mps},
-            {"initial_vy_std_mps", s.fusion.initial_vy_std_mps}}},
-          {"ukf", {{"alpha", s.ukf.alpha}, {"beta", s.ukf.beta}, {"kappa", s.ukf.kappa}}}};
+            {"initial_vy_std_mps", s.fusion.initial_vy_std_mps}}}};
 }
 
 }  // namespace sideslip

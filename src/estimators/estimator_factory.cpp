@@ -8,7 +8,6 @@
 #include "sideslip/estimators/fusion_ekf.hpp"
 #include "sideslip/estimators/kinematic_ekf.hpp"
 #include "sideslip/estimators/kinematic_observer.hpp"
-#include "sideslip/estimators/kinematic_ukf.hpp"
 #include "sideslip/estimators/recorded_estimator.hpp"
 
 namespace sideslip {
@@ -39,10 +38,6 @@ const BuiltIn kBuiltIns[] = {
      [](const VehicleParams& v, const EstimatorSettings& s) -> std::unique_ptr<Estimator> {
        return std::make_unique<FusionEkf>(v, s, s.fusion);
      }},
-    {"ukf",
-     [](const VehicleParams& v, const EstimatorSettings& s) -> std::unique_ptr<Estimator> {
-       return std::make_unique<KinematicUkf>(v, s, s.ukf);
-     }},
 };
 
 }  // namespace
@@ -56,6 +51,13 @@ std::unique_ptr<Estimator> make_estimator(std::string_view id, const VehiclePara
     return std::make_unique<ExternalEstimator>(e->first, vehicle, settings.period_s, e->second);
   if (const auto r = settings.recorded.find(std::string(id)); r != settings.recorded.end())
     return std::make_unique<RecordedEstimator>(r->first);
+  // Removed in 0.2.0: on this model the unscented transform of the paper's EKF gave the EKF's estimate
+  // record by record (its model is linear in the state), so the id duplicated "ekf" (CHANGELOG).
+  if (id == "ukf")
+    throw InputError(
+        fmt::format("estimator id 'ukf' was removed in 0.2.0: it equalled 'ekf' on this model "
+                    "(known: {})",
+                    fmt::join(known_estimator_ids(settings), ", ")));
   throw InputError(fmt::format("unknown estimator id '{}' (known: {})", id,
                                fmt::join(known_estimator_ids(settings), ", ")));
 }

@@ -8,7 +8,6 @@
 #include "sideslip/estimators/estimator_settings.hpp"
 #include "sideslip/estimators/fusion_ekf.hpp"
 #include "sideslip/estimators/fusion_settings.hpp"
-#include "sideslip/estimators/kinematic_ukf.hpp"
 #include "sideslip/sensors/rng.hpp"
 
 namespace {
@@ -53,11 +52,5 @@ void BM_FusionEkfStep(benchmark::State& state) {
   run(state, filter);
 }
 BENCHMARK(BM_FusionEkfStep);
-
-void BM_KinematicUkfStep(benchmark::State& state) {
-  sideslip::KinematicUkf filter(big_suv(), sideslip::EstimatorSettings{}, sideslip::UkfSettings{});
-  run(state, filter);
-}
-BENCHMARK(BM_KinematicUkfStep);
 
 }  // namespace

@@ -31,9 +31,18 @@ VehicleParams big_suv() { return sideslip::testing::big_suv_params(); }
 
 TEST(BeyondIntegration, FactoryBuildsEveryIdAndThePaperIdsStayThree) {
   EXPECT_EQ(paper_estimator_ids(), (std::vector<std::string>{"aoki", "fw", "ekf"}));
-  EXPECT_EQ(all_estimator_ids(), (std::vector<std::string>{"aoki", "fw", "ekf", "fusion", "ukf"}));
+  EXPECT_EQ(all_estimator_ids(), (std::vector<std::string>{"aoki", "fw", "ekf", "fusion"}));
   for (const std::string& id : all_estimator_ids())
     EXPECT_EQ(make_estimator(id, big_suv(), EstimatorSettings{})->id(), id);
+  // The removed id says why instead of "unknown".
+  try {
+    make_estimator("ukf", big_suv(), EstimatorSettings{});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("estimator id 'ukf' was removed in 0.2.0: it equalled 'ekf'", 0),
+              0u)
+        << e.what();
+  }
   // The fusion settings reach the filter: an invalid one is rejected at construction, naming the key.
   EstimatorSettings bad;
   bad.fusion.min_friction = 1.0;
@@ -75,7 +84,7 @@ TEST(BeyondIntegration, ImperfectSensorRunsGiveIdenticalBytes) {
   const auto run = [&](const std::string& name) {
     const fs::path out = fs::temp_directory_path() / name;
     const std::string command = "cd '" + kSource + "' && '" + kExe +
-                                "' run data/maneuvers/dlc_split_mu.csv --estimators aoki,fw,ekf,fusion,ukf "
+                                "' run data/maneuvers/dlc_split_mu.csv --estimators aoki,fw,ekf,fusion "
                                 "--format json --config '" +
                                 cfg.string() + "' > '" + out.string() + "' 2>/dev/null";
     EXPECT_EQ(std::system(command.c_str()), 0);

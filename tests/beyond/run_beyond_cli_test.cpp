@@ -28,17 +28,14 @@ class RunBeyond : public sideslip::testing::CliTest {
 TEST_F(RunBeyond, EstimatorsFlagChoosesAndOrdersTheEstimatorsOverTheConfig) {
   const fs::path cfg = write("c.json", R"({"estimators": {"ids": ["aoki"]}})");
   const Outcome o = sideslip("run tests/data/bicycle_sine_0p025.csv --config '" + cfg.string() +
-                             "' --estimators fusion,ekf,ukf --format json");
+                             "' --estimators fusion,ekf,aoki --format json");
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(o.out);
   ASSERT_EQ(j["results"].size(), 3u);
   EXPECT_EQ(j["results"][0]["estimator"], "fusion");
   EXPECT_EQ(j["results"][1]["estimator"], "ekf");
-  EXPECT_EQ(j["results"][2]["estimator"], "ukf");
-  // The UKF equals the EKF on this model (kinematic_ukf.hpp): same errors to print precision.
-  EXPECT_NEAR(j["results"][1]["mean_abs_deg"].get<double>(), j["results"][2]["mean_abs_deg"].get<double>(),
-              1e-9);
-  EXPECT_EQ(j["config"]["estimators"]["ids"], nlohmann::json({"fusion", "ekf", "ukf"}));
+  EXPECT_EQ(j["results"][2]["estimator"], "aoki");
+  EXPECT_EQ(j["config"]["estimators"]["ids"], nlohmann::json({"fusion", "ekf", "aoki"}));
   EXPECT_FALSE(j.contains("calibration"));  // off: the output is as before
 }
 
@@ -59,7 +56,7 @@ TEST_F(RunBeyond, TheReadmeRealLogExampleRunsAndFindsTheLoggersOffsets) {
       sideslip("run data/examples/vbox_dlc_high_mu.csv --config configs/examples/vbox.json --format json");
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(o.out);
-  ASSERT_EQ(j["results"].size(), 5u);
+  ASSERT_EQ(j["results"].size(), 4u);
   const auto& c = j["calibration"];
   EXPECT_EQ(c["mode"], "auto");
   EXPECT_EQ(c["window_start_s"].get<double>(), 0.0);

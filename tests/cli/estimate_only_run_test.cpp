@@ -78,7 +78,7 @@ TEST_F(EstimateOnlyRun, JsonAndCsvGiveNullAndEmptyErrorMetrics) {
   ASSERT_EQ(json.code, 0) << json.err;
   const auto j = nlohmann::json::parse(json.out);
   EXPECT_EQ(j["reference"], false);
-  ASSERT_EQ(j["results"].size(), 5u);
+  ASSERT_EQ(j["results"].size(), 4u);
   for (const auto& r : j["results"]) {
     for (const char* key : {"max_abs_deg", "mean_abs_deg", "rms_deg", "bias_deg", "p95_abs_deg"}) {
       EXPECT_TRUE(r[key].is_null()) << key;
@@ -92,7 +92,7 @@ TEST_F(EstimateOnlyRun, JsonAndCsvGiveNullAndEmptyErrorMetrics) {
   const Outcome csv = sideslip("run " + kLog + " --config '" + config + "' --format csv");
   ASSERT_EQ(csv.code, 0) << csv.err;
   const auto rows = lines_of(csv.out);
-  ASSERT_EQ(rows.size(), 6u);
+  ASSERT_EQ(rows.size(), 5u);  // the header and one row per estimator
   EXPECT_EQ(rows[0],
             "estimator,max_abs_deg,mean_abs_deg,rms_deg,bias_deg,p95_abs_deg,fallback_steps,gated_steps,"
             "fault_steps,low_speed_steps,reset_steps,steps");

@@ -25,7 +25,7 @@ TEST_F(VboRun, VboAndItsCsvTwinGiveByteIdenticalResults) {
   for (const double start_of_day_s : {39197.85, 86396.0}) {  // 10:53:17.85, and across midnight
     const VboTwin twin = vbo_twin_of(source, start_of_day_s);
     const std::string vbo = write("twin.vbo", twin.vbo).string(), csv = write("twin.csv", twin.csv).string();
-    const std::string flags = " --vehicle '" + kVehicle + "' --estimators aoki,fw,ekf,fusion,ukf --seed 4";
+    const std::string flags = " --vehicle '" + kVehicle + "' --estimators aoki,fw,ekf,fusion --seed 4";
     for (const std::string format : {"table", "csv", "json"}) {
       const Outcome a = sideslip("run '" + vbo + "'" + flags + " --format " + format + " --trace '" +
                                  (dir_ / "vbo_trace.csv").string() + "'");
@@ -60,7 +60,7 @@ TEST_F(VboRun, ShippedExampleRunsAndMatchesTheCsvExample) {
   // Same samples, other clock origin and the ground speed for vx: the errors agree closely, not exactly
   // (interpolation at other instants' rounding; the calibration sees the same speeds from the wheels).
   const auto a = nlohmann::json::parse(vbo.out)["results"], b = nlohmann::json::parse(csv.out)["results"];
-  ASSERT_EQ(a.size(), 5u);
+  ASSERT_EQ(a.size(), 4u);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i]["steps"], b[i]["steps"]);
     EXPECT_NEAR(a[i]["mean_abs_deg"].get<double>(), b[i]["mean_abs_deg"].get<double>(), 1e-3) << i;

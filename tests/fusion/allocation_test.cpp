@@ -1,4 +1,4 @@
-// step() of the fusion EKF and of the UKF allocates nothing (fixed-size Eigen): counted by the replaced
+// step() of the fusion EKF allocates nothing (fixed-size Eigen): counted by the replaced
 // global operator new of support/counting_new.hpp, which this file alone of the fusion test binary includes.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,6 @@
 
 #include "fusion_test_support.hpp"
 #include "sideslip/estimators/fusion_ekf.hpp"
-#include "sideslip/estimators/kinematic_ukf.hpp"
 #include "support/counting_new.hpp"
 
 namespace sideslip {
@@ -36,8 +35,6 @@ TEST(Allocation, StepDoesNotAllocate) {
 
   FusionEkf fusion(v, EstimatorSettings{}, FusionSettings{});
   EXPECT_EQ(allocations_in_steps(fusion, data), 0u);
-  KinematicUkf ukf(v, EstimatorSettings{}, UkfSettings{});
-  EXPECT_EQ(allocations_in_steps(ukf, data), 0u);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The config keys of issue 8: fusion and ukf settings, sensor imperfections, calibration. Every key
+// The config keys of issue 8: fusion settings, sensor imperfections, calibration. Every key
 // read, units converted at the edge, print → parse → print a fixed point, unknown keys named.
 #include <gtest/gtest.h>
 
@@ -31,7 +31,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
                 "speed_latency_s": 0.16, "yaw_rate_quantization_deg_s": 0.1, "ax_quantization_mps2": 0.01,
                 "ay_quantization_mps2": 0.02, "steer_quantization_deg": 0.05, "speed_quantization_mps": 0.1,
                 "sample_time_jitter_s": 0.001, "accelerometer_source": "sprung_mass"},
-    "estimators": {"ids": ["fusion", "ukf", "ekf"],
+    "estimators": {"ids": ["fusion", "ekf"],
       "fusion": {"yaw_rate_noise_deg_s": 0.3, "accel_noise_mps2": 0.07, "speed_noise_mps": 0.2,
                  "tire_model_noise_mps2": 0.4, "saturation_noise_mps2": 1.5, "initial_friction": 0.5,
                  "initial_friction_std": 0.2, "friction_random_walk_sqrt_s": 0.04, "min_friction": 0.2,
@@ -42,8 +42,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
                  "road_gravity_random_walk_mps2_sqrt_s": 0.02, "initial_cornering_scale_std": 0.25,
                  "cornering_scale_random_walk_sqrt_s": 0.01, "min_cornering_scale": 0.5,
                  "max_cornering_scale": 1.8, "consistency_monitor": false, "consistency_window_s": 1.5,
-                 "consistency_probability": 0.999},
-      "ukf": {"alpha": 0.5, "beta": 1, "kappa": 1}},
+                 "consistency_probability": 0.999}},
     "calibration": {"mode": "window", "start_s": 0.5, "end_s": 2.5, "max_yaw_rate_deg_s": 2,
                     "max_steer_deg": 1, "max_speed_rate_mps2": 0.5, "min_duration_s": 2}
   })");
@@ -67,7 +66,6 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
   EXPECT_FALSE(c.estimators.fusion.consistency_monitor);
   EXPECT_EQ(c.estimators.fusion.consistency_window_s, 1.5);
   EXPECT_EQ(c.estimators.fusion.consistency_probability, 0.999);
-  EXPECT_EQ(c.estimators.ukf.kappa, 1.0);
   EXPECT_EQ(c.calibration.mode, CalibrationSettings::Mode::kWindow);
   EXPECT_EQ(c.calibration.end_s, 2.5);
   EXPECT_NEAR(c.calibration.max_steer_rad, units::deg_to_rad(1.0), 1e-18);
@@ -82,9 +80,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
   for (const char* block : {"sensors", "calibration"}) {
     for (const auto& [key, value] : j[block].items()) EXPECT_TRUE(printed[block].contains(key)) << key;
   }
-  for (const char* block : {"fusion", "ukf"}) {
-    EXPECT_EQ(printed["estimators"][block].size(), j["estimators"][block].size()) << block;
-  }
+  EXPECT_EQ(printed["estimators"]["fusion"].size(), j["estimators"]["fusion"].size());
   // The default printed config reads back to the defaults.
   const RunConfig d = run_config_from_json(run_config_to_json(RunConfig{}), "d.json");
   EXPECT_EQ(run_config_to_json(d).dump(), run_config_to_json(RunConfig{}).dump());
@@ -93,8 +89,11 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
 TEST(BeyondKeys, BadValuesNameTheKeyPath) {
   EXPECT_EQ(run_config_error_of(R"({"estimators": {"fusion": {"tire_noise": 1}}})"),
             "cfg.json: key 'estimators.fusion.tire_noise': unknown key");
-  EXPECT_EQ(run_config_error_of(R"({"estimators": {"ukf": {"kappa": -3}}})"),
-            "cfg.json: key 'estimators.ukf.kappa': must be > -2 (got -3)");
+  // The ukf estimator is gone (it equalled ekf): its block and its id say so.
+  EXPECT_EQ(
+      run_config_error_of(R"({"estimators": {"ukf": {"kappa": 1}}})"),
+      "cfg.json: key 'estimators.ukf': the ukf estimator was removed in 0.2.0 (it equalled ekf): delete "
+      "this block");
   EXPECT_EQ(run_config_error_of(R"({"sensors": {"ay_latency_s": -0.04}})"),
             "cfg.json: key 'sensors.ay_latency_s': must be >= 0 (got -0.04)");
   EXPECT_EQ(run_config_error_of(R"({"sensors": {"accelerometer_source": "imu"}})"),

@@ -70,15 +70,6 @@ TEST(EstimatorKeyNames, EveryRejectedSettingIsNamedByItsConfigKey) {
       {"ekf", "estimators.ekf.speed_noise_mps", [](auto& s) { s.ekf.speed_noise_mps = 0.0; }},
       {"ekf", "estimators.ekf.initial_vx_std_mps", [](auto& s) { s.ekf.initial_vx_std_mps = 0.0; }},
       {"ekf", "estimators.ekf.initial_vy_std_mps", [](auto& s) { s.ekf.initial_vy_std_mps = 0.0; }},
-      {"ukf", "estimators.ekf.yaw_rate_noise_deg_s",
-       [&](auto& s) { s.ekf.yaw_rate_noise_rad_s = bad_rad_s; }},
-      {"ukf", "estimators.ekf.accel_noise_mps2", [](auto& s) { s.ekf.accel_noise_mps2 = 0.0; }},
-      {"ukf", "estimators.ekf.speed_noise_mps", [](auto& s) { s.ekf.speed_noise_mps = 0.0; }},
-      {"ukf", "estimators.ekf.initial_vx_std_mps", [](auto& s) { s.ekf.initial_vx_std_mps = 0.0; }},
-      {"ukf", "estimators.ekf.initial_vy_std_mps", [](auto& s) { s.ekf.initial_vy_std_mps = 0.0; }},
-      {"ukf", "estimators.ukf.alpha", [](auto& s) { s.ukf.alpha = 0.0; }},
-      {"ukf", "estimators.ukf.beta", [](auto& s) { s.ukf.beta = -1.0; }},
-      {"ukf", "estimators.ukf.kappa", [](auto& s) { s.ukf.kappa = -3.0; }},
       {"fusion", "estimators.fusion.yaw_rate_noise_deg_s",
        [&](auto& s) { s.fusion.yaw_rate_noise_rad_s = bad_rad_s; }},
       {"fusion", "estimators.fusion.accel_noise_mps2", [](auto& s) { s.fusion.accel_noise_mps2 = 0.0; }},
@@ -138,7 +129,7 @@ TEST(EstimatorKeyNames, ConfigValuesTheEstimatorRejectsAreNamedAsWritten) {
   };
   EXPECT_EQ(error_building(R"({"estimators": {"fusion": {"yaw_rate_noise_deg_s": 5e-324}}})", "fusion"),
             "key 'estimators.fusion.yaw_rate_noise_deg_s': must be a finite number > 0, got 0");
-  EXPECT_EQ(error_building(R"({"estimators": {"ekf": {"yaw_rate_noise_deg_s": 5e-324}}})", "ukf"),
+  EXPECT_EQ(error_building(R"({"estimators": {"ekf": {"yaw_rate_noise_deg_s": 5e-324}}})", "ekf"),
             "key 'estimators.ekf.yaw_rate_noise_deg_s': must be a finite number > 0, got 0");
   EXPECT_EQ(
       error_building(R"({"estimators": {"fusion": {"min_friction": 0.9, "max_friction": 0.5}}})", "fusion"),

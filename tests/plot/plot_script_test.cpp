@@ -69,13 +69,28 @@ class PlotScript : public sideslip::testing::CliTest {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "plot.out"), slurp(dir_ / "plot.err")};
   }
 
-  // A trace of the committed high-µ DLC with all five estimators (more than the four line styles the
-  // script once had).
+  // A trace of the committed high-µ DLC with the four built-in estimators and a fifth, "extra" (fusion's
+  // columns again under another id, as a user's estimator would add them): more than the four line
+  // styles the script once had.
   fs::path dlc_trace() const {
     const fs::path trace = dir_ / "dlc_high_mu.csv";
     const auto o =
-        sideslip("run '" + kDlc + "' --estimators aoki,fw,ekf,fusion,ukf --trace '" + trace.string() + "'");
+        sideslip("run '" + kDlc + "' --estimators aoki,fw,ekf,fusion --trace '" + trace.string() + "'");
     EXPECT_EQ(o.code, 0) << o.err;
+    std::istringstream lines(slurp(trace));
+    std::string five;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.starts_with("#")) {
+        five += line + "\n";
+      } else if (line.starts_with("time_s,")) {
+        five += line + ",beta_extra_deg,fallback_extra,gated_extra,fault_extra\n";
+      } else {
+        std::size_t cut = line.size();
+        for (int i = 0; i < 4; ++i) cut = line.rfind(',', cut - 1);
+        five += line + line.substr(cut) + "\n";
+      }
+    }
+    sideslip::testing::write_file(trace, five);
     return trace;
   }
 
@@ -131,7 +146,7 @@ TEST_F(PlotScript, EveryEstimatorAndTheRunAreNamed) {
   ASSERT_EQ(r.code, 0) << r.err;
   for (const std::string kind : {"beta", "error"}) {
     const std::string svg = slurp(dir_ / ("dlc_high_mu_" + kind + ".svg"));
-    for (const char* name : {"Aoki", "Modified F&amp;W", "Proposed (EKF)", "Fusion", "UKF"})
+    for (const char* name : {"Aoki", "Modified F&amp;W", "Proposed (EKF)", "Fusion", "extra"})
       EXPECT_NE(svg.find(name), std::string::npos) << kind << ": " << name;
     // The title: maneuver, friction, entry speed (the first sample: 80 km/h), seed, noise.
     for (const char* words :

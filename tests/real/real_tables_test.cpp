@@ -78,7 +78,7 @@ TEST_F(RealTables, TheSweepAndRunAgreeOnTheEvaluationPart) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 10u);  // five estimators × two metrics
+  EXPECT_EQ(checked, 8u);  // four estimators × two metrics
 }
 
 TEST(RealConfigs, TheSweepReadsTheLogAsTheColumnMapConfigDoes) {

@@ -1,7 +1,7 @@
 #pragma once
 // Builds the estimators by id: the paper's "aoki" (AokiObserver), "fw" (KinematicObserver), "ekf"
-// (KinematicEkf), and beyond the paper "fusion" (FusionEkf) and "ukf" (KinematicUkf); and the ids the
-// user configures: estimators.external (ExternalEstimator) and estimators.recorded (RecordedEstimator).
+// (KinematicEkf), and beyond the paper "fusion" (FusionEkf); and the ids the user configures:
+// estimators.external (ExternalEstimator) and estimators.recorded (RecordedEstimator).
 // Settings and vehicle are validated at construction.
 #include <memory>
 #include <string>
@@ -20,7 +20,7 @@ std::unique_ptr<Estimator> make_estimator(std::string_view id, const VehiclePara
 
 // {"aoki", "fw", "ekf"}, the order of the paper's tables.
 const std::vector<std::string>& paper_estimator_ids();
-// Every id make_estimator knows: {"aoki", "fw", "ekf", "fusion", "ukf"}.
+// Every id make_estimator knows: {"aoki", "fw", "ekf", "fusion"}.
 const std::vector<std::string>& all_estimator_ids();
 // Whether `id` is one of all_estimator_ids().
 bool is_built_in_estimator(std::string_view id);

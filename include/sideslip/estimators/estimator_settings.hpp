@@ -51,7 +51,6 @@ struct EstimatorSettings {
   FwSettings fw;
   EkfSettings ekf;
   FusionSettings fusion;  // beyond the paper (issue 8), fusion_settings.hpp
-  UkfSettings ukf;
   // Estimators the user brings, by id (issue 14, external_settings.hpp).
   std::map<std::string, ExternalEstimatorSettings> external;
   std::map<std::string, RecordedEstimatorSettings> recorded;

@@ -1,7 +1,6 @@
 #pragma once
-// Settings of the estimators beyond the paper (issue 8): the kinematic/tire-model fusion EKF and the
-// unscented version of the paper's kinematic EKF. SI units; each default names its source.
-// The integrator holds them in EstimatorSettings as `FusionSettings fusion; UkfSettings ukf;`.
+// Settings of the estimator beyond the paper (issue 8): the kinematic/tire-model fusion EKF. SI units;
+// each default names its source. EstimatorSettings holds them as `FusionSettings fusion;`.
 #include <numbers>
 
 namespace sideslip {
@@ -64,15 +63,6 @@ struct FusionSettings {
 
   double initial_vx_std_mps = 0.1;  // P0 as the paper's EKF [A]
   double initial_vy_std_mps = 0.1;
-};
-
-struct UkfSettings {
-  // Scaled unscented transform (Wan & van der Merwe 2000): spread α, prior knowledge β (2: Gaussian),
-  // secondary scaling κ (0). For this model the result does not depend on them (see kinematic_ukf.hpp);
-  // α = 1 (not their 1e-3) keeps the sigma points √n·σ away, clear of the rounding of x̄ ± tiny steps.
-  double alpha = 1.0;
-  double beta = 2.0;
-  double kappa = 0.0;
 };
 
 }  // namespace sideslip
