@@ -108,6 +108,13 @@ void run_simulate(const SimulateArgs& args) {
       std::isnan(s.min_lane_margin_m)
           ? std::string()
           : fmt::format(", min lane margin {:.3f} m ({})", s.min_lane_margin_m, s.min_lane_margin_section)));
+  if (s.diverged) {
+    throw InputError(fmt::format(
+        "{}: the integration diverged at t = {:.3f} s (a state became non-finite): the vehicle has a mode "
+        "faster than the integration step {} s resolves (a very light wheel, a strong damper on a light "
+        "body); check the vehicle file's simulation section or give a smaller --integration-step-s",
+        args.output, s.simulated_s, args.integration_step_s));
+  }
   if (s.spun_out)
     throw InputError(fmt::format("{}: the vehicle spun out; the CSV holds the run up to there", args.output));
 }

@@ -2,16 +2,140 @@
 
 #include <fmt/format.h>
 
+#include <string>
+#include <string_view>
+
 #include "sideslip/error.hpp"
 #include "sideslip/formats/json_reader.hpp"
+#include "sideslip/units.hpp"
 
 namespace sideslip::sim {
 namespace {
 
-double fraction(JsonObjectReader& r, std::string_view key) {
-  const double v = r.number(key);
-  if (!(v >= 0.0 && v <= 1.0)) r.fail(key, "must be in [0, 1]");
+// Physically possible values of the simulator's data for a road vehicle, the same span as the top
+// level (config/vehicle_json.cpp: a 50 kg microcar to a 100 t road train), far wider than any real
+// car, so that they reject only typos and overflows (1e300, 1e-300) before they reach the model as
+// an infinite load or a division by almost zero. configs/vehicles/README.md lists them.
+struct Range {
+  std::string_view path;  // below "simulation."
+  double min, max;
+  std::string_view unit;
+};
+constexpr Range kRanges[] = {
+    // A microcar's body about its own CG (≈ 50 kg × (1 m² + 1 m²)/12 ≈ 8) to a loaded road train.
+    {"roll_inertia_kgm2", 1.0, 2.0e6, "kg m2"},
+    {"pitch_inertia_kgm2", 1.0, 5.0e6, "kg m2"},
+    // One wheel with tire, disc and driveline share: a 3 kg microcar wheel (≈ 0.05) to a truck's
+    // twin wheels with its axle share (< 100).
+    {"wheel_spin_inertia_kgm2", 0.01, 200.0, "kg m2"},
+    // The body outline: at least a track's width, at most 4 m (road limits are 2.55 m); the body
+    // ends at most 30 m before or behind the CG (a road train is 53 m long).
+    {"width_m", 0.3, 4.0, "m"},
+    {"body_front_from_cg_m", 0.05, 30.0, "m"},
+    {"body_rear_from_cg_m", 0.05, 30.0, "m"},
+    // Roll centres from the ground (0, the usual floor of a swing axle) to the top of a 5 m body;
+    // a pitch centre may be virtual, below the ground, as far as the body is high.
+    {"suspension.roll_centre_height_front_m", 0.0, 5.0, "m"},
+    {"suspension.roll_centre_height_rear_m", 0.0, 5.0, "m"},
+    {"suspension.pitch_centre_height_m", -5.0, 5.0, "m"},
+    // Per axle, a microcar's soft springs (≈ 1 kN m/rad) to a heavy truck's (≈ 10 MN m/rad), with a
+    // decade of margin each way; dampings from almost none to a truck's.
+    {"suspension.roll_stiffness_front_nm_per_rad", 100.0, 1.0e8, "N m/rad"},
+    {"suspension.roll_stiffness_rear_nm_per_rad", 100.0, 1.0e8, "N m/rad"},
+    {"suspension.roll_damping_front_nms_per_rad", 1.0, 1.0e7, "N m s/rad"},
+    {"suspension.roll_damping_rear_nms_per_rad", 1.0, 1.0e7, "N m s/rad"},
+    {"suspension.pitch_stiffness_nm_per_rad", 100.0, 1.0e8, "N m/rad"},
+    {"suspension.pitch_damping_nms_per_rad", 1.0, 1.0e7, "N m s/rad"},
+    // The lag divides the load-transfer states' derivatives: below 1 ms it is faster than the
+    // coarsest integration step resolves (RK4 needs step/lag < 2.78), above 1 s slower than any
+    // tire or suspension response.
+    {"suspension.load_transfer_lag_s", 0.001, 1.0, "s"},
+    // Tires (Pacejka 2006, ch. 4): Kκ/Fz is 12-20 for car tires; E < 1 keeps a peak (checked below)
+    // and no published set goes below -10; Fz0 of a small to a truck tire; the load degression pD of
+    // real tires is -0.3 to 0 (the peak force is floored at 10 % of µ Fz).
+    {"tire.slip_stiffness_per_load", 1.0, 100.0, ""},
+    {"tire.curvature_lateral", -10.0, 1.0, ""},
+    {"tire.curvature_longitudinal", -10.0, 1.0, ""},
+    {"tire.nominal_load_n", 100.0, 2.0e5, "N"},
+    {"tire.friction_load_sensitivity", -1.0, 1.0, ""},
+    {"tire.stiffness_friction_exponent", 0.0, 1.0, ""},
+    // At the wheels: a 1 kW quadricycle to a 10 MW mining haul truck; torques up to 1 MN m (a truck
+    // in its lowest gear is ≈ 100 kN m).
+    {"drivetrain.max_drive_torque_nm", 10.0, 1.0e6, "N m"},
+    {"drivetrain.max_drive_power_w", 1000.0, 1.0e7, "W"},
+    {"drivetrain.max_brake_torque_nm", 10.0, 1.0e6, "N m"},
+    {"drivetrain.brake_share_front", 0.0, 1.0, ""},
+    // Cd·A of nothing (0: no drag) to a truck with trailer (≈ 10 m²); air from 5 km altitude
+    // (0.74) to -40 °C at sea level (1.51), with margin; rolling resistance up to loose sand.
+    {"resistance.drag_area_m2", 0.0, 20.0, "m2"},
+    {"resistance.air_density_kg_m3", 0.3, 2.0, "kg/m3"},
+    {"resistance.rolling_resistance_coefficient", 0.0, 0.5, ""},
+};
+
+[[noreturn]] void fail_range(JsonObjectReader& r, std::string_view key, double v, double min, double max,
+                             std::string_view unit) {
+  r.fail(key, fmt::format("{} is outside the physical range of a road vehicle, {} to {}{}{}", v, min, max,
+                          unit.empty() ? "" : " ", unit));
+}
+
+const Range& range_of(JsonObjectReader& r, std::string_view key) {
+  const std::string path = r.key_path(key);
+  for (const Range& range : kRanges) {
+    if ("simulation." + std::string(range.path) == path) return range;
+  }
+  r.fail(key, "no physical range defined");  // a key added without its range
+}
+
+double checked(JsonObjectReader& r, std::string_view key, double v) {
+  const Range& range = range_of(r, key);
+  if (!(v >= range.min && v <= range.max)) fail_range(r, key, v, range.min, range.max, range.unit);
   return v;
+}
+
+double in_range(JsonObjectReader& r, std::string_view key) { return checked(r, key, r.number(key)); }
+double in_range_or(JsonObjectReader& r, std::string_view key, double fallback) {
+  return checked(r, key, r.number_or(key, fallback));
+}
+
+// The checks that join several keys. The sprung-mass CG height follows from m h = ms hs + mu rw
+// (sim_vehicle.hpp) and must lie where the top-level cg_height_m may. The body must stand on its
+// springs: linearised about upright, Iφ φ'' = −(Kφ − ms g h') φ − cφ φ' (vehicle_model.cpp; the
+// roll gradient ms g h' / (Kφ − ms g h'), Milliken & Milliken 1995, ch. 18), so a total roll
+// stiffness not above ms g h' (h' the arm above the roll axis) tips the body over at rest; the same
+// holds for pitch about the pitch centre.
+void check_body_geometry(const SimVehicle& v, const std::string& source) {
+  const auto fail = [&](std::string_view key, const std::string& what) {
+    throw InputError(fmt::format("{}: key 'simulation.{}': {}", source, key, what));
+  };
+  const double hs = v.sprung_cg_height_m();
+  if (!(hs >= 0.05 && hs <= 5.0)) {
+    fail("sprung_mass_kg", fmt::format("puts the sprung-mass CG at {:.3g} m (m h = ms hs + mu rw with "
+                                       "cg_height_m, wheel_radius_m), outside 0.05 to 5 m",
+                                       hs));
+  }
+  if (!(hs > v.pitch_centre_height_m)) {
+    fail("suspension.pitch_centre_height_m", fmt::format("must be below the sprung-mass CG ({:.3f} m)", hs));
+  }
+  const VehicleParams& p = v.nominal;
+  const double wheelbase = v.wheelbase_m();
+  const double roll_axis_m = v.roll_centre_height_front_m * p.cg_to_rear_axle_m / wheelbase +
+                             v.roll_centre_height_rear_m * p.cg_to_front_axle_m / wheelbase;
+  const double weight_n = v.sprung_mass_kg * units::kStandardGravity_mps2;
+  const double roll_needed = weight_n * (hs - roll_axis_m);
+  if (!(v.roll_stiffness_front_nm_per_rad + v.roll_stiffness_rear_nm_per_rad > roll_needed)) {
+    fail("suspension.roll_stiffness_rear_nm_per_rad",
+         fmt::format("front + rear roll stiffness {} N m/rad does not hold the body up: it must exceed "
+                     "ms g h' = {:.0f} N m/rad (sprung CG {:.3f} m above the roll axis)",
+                     v.roll_stiffness_front_nm_per_rad + v.roll_stiffness_rear_nm_per_rad, roll_needed,
+                     hs - roll_axis_m));
+  }
+  const double pitch_needed = weight_n * (hs - v.pitch_centre_height_m);
+  if (!(v.pitch_stiffness_nm_per_rad > pitch_needed)) {
+    fail("suspension.pitch_stiffness_nm_per_rad",
+         fmt::format("{} N m/rad does not hold the body up: it must exceed ms g h' = {:.0f} N m/rad "
+                     "(sprung CG {:.3f} m above the pitch centre)",
+                     v.pitch_stiffness_nm_per_rad, pitch_needed, hs - v.pitch_centre_height_m));
+  }
 }
 
 }  // namespace
@@ -22,55 +146,63 @@ SimVehicle sim_vehicle_from_file(const VehicleFile& file, const std::string& sou
   if (file.simulation.is_null()) throw InputError(fmt::format("{}: key 'simulation': missing", source));
   JsonObjectReader r(file.simulation, source, "simulation");
 
-  v.sprung_mass_kg = r.positive_number("sprung_mass_kg");
-  if (!(v.sprung_mass_kg < v.nominal.mass_kg)) r.fail("sprung_mass_kg", "must be less than mass_kg");
-  v.roll_inertia_kgm2 = r.positive_number("roll_inertia_kgm2");
-  v.pitch_inertia_kgm2 = r.positive_number("pitch_inertia_kgm2");
-  v.wheel_spin_inertia_kgm2 = r.positive_number("wheel_spin_inertia_kgm2");
-  v.width_m = r.positive_number("width_m");
-  v.body_front_from_cg_m = r.positive_number("body_front_from_cg_m");
-  v.body_rear_from_cg_m = r.positive_number("body_rear_from_cg_m");
+  // The sprung mass is the body, engine and payload: at least 30 % of the whole (a truck's axles
+  // and wheels are at most about a quarter of it), less than all of it (the wheels weigh something).
+  v.sprung_mass_kg = r.number("sprung_mass_kg");
+  const double min_sprung_kg = 0.3 * v.nominal.mass_kg;
+  if (!(v.sprung_mass_kg >= min_sprung_kg && v.sprung_mass_kg < v.nominal.mass_kg)) {
+    r.fail("sprung_mass_kg",
+           fmt::format("{} is outside the physical range, 0.3 x mass_kg = {} kg to less than mass_kg = {} kg",
+                       v.sprung_mass_kg, min_sprung_kg, v.nominal.mass_kg));
+  }
+  v.roll_inertia_kgm2 = in_range(r, "roll_inertia_kgm2");
+  v.pitch_inertia_kgm2 = in_range(r, "pitch_inertia_kgm2");
+  v.wheel_spin_inertia_kgm2 = in_range(r, "wheel_spin_inertia_kgm2");
+  v.width_m = in_range(r, "width_m");
+  v.body_front_from_cg_m = in_range(r, "body_front_from_cg_m");
+  v.body_rear_from_cg_m = in_range(r, "body_rear_from_cg_m");
 
   {
     auto s = r.object("suspension");
     if (!s) r.fail("suspension", "missing");
-    v.roll_centre_height_front_m = s->non_negative_number_or("roll_centre_height_front_m", -1.0);
-    v.roll_centre_height_rear_m = s->non_negative_number_or("roll_centre_height_rear_m", -1.0);
-    if (v.roll_centre_height_front_m < 0) s->fail("roll_centre_height_front_m", "missing");
-    if (v.roll_centre_height_rear_m < 0) s->fail("roll_centre_height_rear_m", "missing");
-    v.roll_stiffness_front_nm_per_rad = s->positive_number("roll_stiffness_front_nm_per_rad");
-    v.roll_stiffness_rear_nm_per_rad = s->positive_number("roll_stiffness_rear_nm_per_rad");
-    v.roll_damping_front_nms_per_rad = s->positive_number("roll_damping_front_nms_per_rad");
-    v.roll_damping_rear_nms_per_rad = s->positive_number("roll_damping_rear_nms_per_rad");
-    v.pitch_centre_height_m = s->number("pitch_centre_height_m");
-    v.pitch_stiffness_nm_per_rad = s->positive_number("pitch_stiffness_nm_per_rad");
-    v.pitch_damping_nms_per_rad = s->positive_number("pitch_damping_nms_per_rad");
-    v.load_transfer_lag_s = s->positive_number("load_transfer_lag_s");
+    v.roll_centre_height_front_m = in_range(*s, "roll_centre_height_front_m");
+    v.roll_centre_height_rear_m = in_range(*s, "roll_centre_height_rear_m");
+    v.roll_stiffness_front_nm_per_rad = in_range(*s, "roll_stiffness_front_nm_per_rad");
+    v.roll_stiffness_rear_nm_per_rad = in_range(*s, "roll_stiffness_rear_nm_per_rad");
+    v.roll_damping_front_nms_per_rad = in_range(*s, "roll_damping_front_nms_per_rad");
+    v.roll_damping_rear_nms_per_rad = in_range(*s, "roll_damping_rear_nms_per_rad");
+    v.pitch_centre_height_m = in_range(*s, "pitch_centre_height_m");
+    v.pitch_stiffness_nm_per_rad = in_range(*s, "pitch_stiffness_nm_per_rad");
+    v.pitch_damping_nms_per_rad = in_range(*s, "pitch_damping_nms_per_rad");
+    v.load_transfer_lag_s = in_range(*s, "load_transfer_lag_s");
     s->finish();
   }
   {
     auto t = r.object("tire");
     if (!t) r.fail("tire", "missing");
-    v.tire.slip_stiffness_per_load = t->positive_number("slip_stiffness_per_load");
-    v.tire.shape_lateral = t->positive_number("shape_lateral");
-    v.tire.curvature_lateral = t->number("curvature_lateral");
-    v.tire.shape_longitudinal = t->positive_number("shape_longitudinal");
-    v.tire.curvature_longitudinal = t->number("curvature_longitudinal");
-    v.tire.nominal_load_n = t->positive_number("nominal_load_n");
-    v.tire.friction_load_sensitivity = t->number("friction_load_sensitivity");
+    v.tire.slip_stiffness_per_load = in_range(*t, "slip_stiffness_per_load");
+    v.tire.shape_lateral = t->number("shape_lateral");
+    v.tire.curvature_lateral = in_range(*t, "curvature_lateral");
+    v.tire.shape_longitudinal = t->number("shape_longitudinal");
+    v.tire.curvature_longitudinal = in_range(*t, "curvature_longitudinal");
+    v.tire.nominal_load_n = in_range(*t, "nominal_load_n");
+    v.tire.friction_load_sensitivity = in_range(*t, "friction_load_sensitivity");
     // Optional: friction dependence of the slip stiffnesses (tire.hpp), default off.
-    v.tire.stiffness_friction_exponent = t->non_negative_number_or("stiffness_friction_exponent", 0.0);
-    if (!(v.tire.stiffness_friction_exponent <= 1.0))
-      t->fail("stiffness_friction_exponent", "must be in [0, 1]");
+    v.tire.stiffness_friction_exponent = in_range_or(*t, "stiffness_friction_exponent", 0.0);
     v.tire.reference_friction = t->positive_number_or("reference_friction", 0.85);
     if (!(v.tire.reference_friction <= 2.0)) t->fail("reference_friction", "must be in (0, 2]");
+    // Magic Formula shape factors (Pacejka 2006, §4.3.2): C in (1, 2) gives a curve with one peak
+    // that falls towards an asymptote (C = 2 would make the sliding force zero).
     if (!(v.tire.shape_lateral > 1.0 && v.tire.shape_lateral < 2.0))
       t->fail("shape_lateral", "must be in (1, 2)");
     if (!(v.tire.shape_longitudinal > 1.0 && v.tire.shape_longitudinal < 2.0)) {
       t->fail("shape_longitudinal", "must be in (1, 2)");
     }
-    if (!(v.tire.curvature_lateral <= 1.0)) t->fail("curvature_lateral", "must be <= 1");
-    if (!(v.tire.curvature_longitudinal <= 1.0)) t->fail("curvature_longitudinal", "must be <= 1");
+    // E = 1 turns the formula into D sin(C atan(atan(B x))), which for C < 1.56 never reaches its peak
+    // (the peak slip would be infinite); any E < 1 has one.
+    if (!(v.tire.curvature_lateral < 1.0)) t->fail("curvature_lateral", "must be < 1 (E = 1 has no peak)");
+    if (!(v.tire.curvature_longitudinal < 1.0))
+      t->fail("curvature_longitudinal", "must be < 1 (E = 1 has no peak)");
     t->finish();
   }
   {
@@ -86,29 +218,22 @@ SimVehicle sim_vehicle_from_file(const VehicleFile& file, const std::string& sou
     } else {
       d->fail("driven_axle", fmt::format("'{}' is not one of front, rear, all", axle));
     }
-    v.max_drive_torque_nm = d->positive_number("max_drive_torque_nm");
-    v.max_drive_power_w = d->positive_number("max_drive_power_w");
-    v.max_brake_torque_nm = d->positive_number("max_brake_torque_nm");
-    v.brake_share_front = fraction(*d, "brake_share_front");
+    v.max_drive_torque_nm = in_range(*d, "max_drive_torque_nm");
+    v.max_drive_power_w = in_range(*d, "max_drive_power_w");
+    v.max_brake_torque_nm = in_range(*d, "max_brake_torque_nm");
+    v.brake_share_front = in_range(*d, "brake_share_front");
     d->finish();
   }
   {
     auto a = r.object("resistance");
     if (!a) r.fail("resistance", "missing");
-    v.drag_area_m2 = a->non_negative_number_or("drag_area_m2", -1.0);
-    if (v.drag_area_m2 < 0) a->fail("drag_area_m2", "missing");
-    v.air_density_kg_m3 = a->positive_number("air_density_kg_m3");
-    v.rolling_resistance_coefficient = a->non_negative_number_or("rolling_resistance_coefficient", -1.0);
-    if (v.rolling_resistance_coefficient < 0) a->fail("rolling_resistance_coefficient", "missing");
+    v.drag_area_m2 = in_range(*a, "drag_area_m2");
+    v.air_density_kg_m3 = in_range(*a, "air_density_kg_m3");
+    v.rolling_resistance_coefficient = in_range(*a, "rolling_resistance_coefficient");
     a->finish();
   }
   r.finish();
-  if (!(v.sprung_cg_height_m() > v.pitch_centre_height_m)) {
-    throw InputError(
-        fmt::format("{}: key 'simulation.suspension.pitch_centre_height_m': must be below the "
-                    "sprung-mass CG ({:.3f} m)",
-                    source, v.sprung_cg_height_m()));
-  }
+  check_body_geometry(v, source);
   fit_cornering_stiffness(v, source);
   return v;
 }

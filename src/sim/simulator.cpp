@@ -274,6 +274,7 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
     const bool finite = std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
     if (!finite || std::abs(beta) > kSpinOutBeta_rad || x[kVx] < 2.0) {
       summary.spun_out = true;
+      summary.diverged = !finite;
       break;
     }
     const bool reached_end = follows_path ? x[kPosX] >= maneuver.end_x_m : step >= max_steps;

@@ -107,6 +107,12 @@ void prepare_truth(Truth& t) {
     sim::SimulationResult result = sim::run_simulation(vehicle, maneuver, surface, options);
     t.spun_out = result.summary.spun_out;
     t.spun_out_at_s = result.summary.simulated_s;
+    if (result.summary.diverged) {  // never skipped: not a spin-out but a step too long for the vehicle
+      throw InputError(fmt::format(
+          "case '{}': the integration diverged after {:.3f} s (a state became non-finite): the vehicle has "
+          "a mode faster than simulate.integration_step_s = {} s resolves",
+          t.case_name, result.summary.simulated_s, options.integration_step_s));
+    }
     if (result.summary.spun_out && !s.skip_if_spun_out) {
       throw InputError(fmt::format(
           "case '{}': the vehicle spun out after {:.2f} s ({} at {} km/h, mu {} / {})", t.case_name,

@@ -40,12 +40,23 @@ std::vector<std::string> run_with_vehicle(const std::string& vehicle) {
   return {"run", kGoodCsv, "--vehicle", vehicle};
 }
 
-// The shipped vehicle with one top-level key's value replaced by `value` (the text as written).
+// The shipped vehicle with one key's value replaced by `value` (the text as written; the key names are
+// unique in the file, nested ones included).
+std::string replace_value(const std::string& vehicle, const std::string& key, const std::string& value);
 std::string vehicle_with(const std::string& key, const std::string& value) {
-  std::string v = slurp(kVehicle);
-  const std::size_t at = v.find("\"" + key + "\"");
-  const std::size_t colon = v.find(':', at), end = v.find_first_of(",\n}", colon);
-  return v.substr(0, colon + 1) + " " + value + v.substr(end);
+  return replace_value(slurp(kVehicle), key, value);
+}
+
+// `vehicle` (text) with the value of its key `key` (a unique name, nested or not) replaced.
+std::string replace_value(const std::string& vehicle, const std::string& key, const std::string& value) {
+  const std::size_t at = vehicle.find("\"" + key + "\"");
+  const std::size_t colon = vehicle.find(':', at), end = vehicle.find_first_of(",\n}", colon);
+  return vehicle.substr(0, colon + 1) + " " + value + vehicle.substr(end);
+}
+
+std::vector<std::string> simulate_with_vehicle(const ScratchDir& d, const std::string& vehicle) {
+  return {"simulate",  "--maneuver", "dlc", "--speed-kmh", "80", "-o", (d / "sim.csv").string(),
+          "--vehicle", vehicle};
 }
 
 const std::vector<BadInput>& catalogue() {
@@ -156,6 +167,126 @@ const std::vector<BadInput>& catalogue() {
          return run_with_vehicle(file(d, "v.json", vehicle_with("cg_to_front_axle_m", "1e-200")));
        },
        "v\\.json: key 'cg_to_front_axle_m': 1e-200 is outside the physical range"},
+      // --- 3b. physical ranges of the simulation section (simulate, sweep patches and grids) ---
+      {"SimSprungMassBeyondTheVehicle",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("sprung_mass_kg", "1e300")));
+       },
+       "v\\.json: key 'simulation\\.sprung_mass_kg': 1e\\+300 is outside the physical range, 0\\.3 x "
+       "mass_kg = 558 kg to less than mass_kg = 1860 kg"},
+      {"SimSprungMassTooLight",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("sprung_mass_kg", "1")));
+       },
+       "v\\.json: key 'simulation\\.sprung_mass_kg': 1 is outside the physical range"},
+      {"SimRollInertiaNegative",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("roll_inertia_kgm2", "-894.4")));
+       },
+       "v\\.json: key 'simulation\\.roll_inertia_kgm2': -894\\.4 is outside the physical range of a road "
+       "vehicle, 1 to 2000000 kg m2"},
+      {"SimWheelInertiaZero",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("wheel_spin_inertia_kgm2", "0")));
+       },
+       "v\\.json: key 'simulation\\.wheel_spin_inertia_kgm2': 0 is outside the physical range"},
+      {"SimLoadTransferLagZero",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("load_transfer_lag_s", "0")));
+       },
+       "v\\.json: key 'simulation\\.suspension\\.load_transfer_lag_s': 0 is outside the physical range of "
+       "a road vehicle, 0\\.001 to 1 s"},
+      {"SimLoadTransferLagTiny",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("load_transfer_lag_s", "1e-300")));
+       },
+       "key 'simulation\\.suspension\\.load_transfer_lag_s': 1e-300 is outside"},
+      {"SimNominalLoadZero",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("nominal_load_n", "0")));
+       },
+       "key 'simulation\\.tire\\.nominal_load_n': 0 is outside the physical range of a road vehicle, 100 to "
+       "200000 N"},
+      {"SimRollStiffnessHuge",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(
+             d, file(d, "v.json", vehicle_with("roll_stiffness_front_nm_per_rad", "1e300")));
+       },
+       "key 'simulation\\.suspension\\.roll_stiffness_front_nm_per_rad': 1e\\+300 is outside"},
+      {"SimRollStiffnessDoesNotHoldTheBody",
+       [](const ScratchDir& d) {
+         std::string v = vehicle_with("roll_stiffness_front_nm_per_rad", "200");
+         v = replace_value(v, "roll_stiffness_rear_nm_per_rad", "200");
+         return simulate_with_vehicle(d, file(d, "v.json", v));
+       },
+       "key 'simulation\\.suspension\\.roll_stiffness_rear_nm_per_rad': front \\+ rear roll stiffness 400 "
+       "N m/rad does not hold the body up: it must exceed ms g h' = [0-9]+ N m/rad"},
+      {"SimPitchStiffnessDoesNotHoldTheBody",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d,
+                                      file(d, "v.json", vehicle_with("pitch_stiffness_nm_per_rad", "5000")));
+       },
+       "key 'simulation\\.suspension\\.pitch_stiffness_nm_per_rad': 5000 N m/rad does not hold the body up"},
+      {"SimSprungCgAboveAnyBody",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("cg_height_m", "5")));
+       },
+       "key 'simulation\\.sprung_mass_kg': puts the sprung-mass CG at 5\\.78 m .*outside 0\\.05 to 5 m"},
+      {"SimCurvatureWithoutPeak",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("curvature_lateral", "1")));
+       },
+       "key 'simulation\\.tire\\.curvature_lateral': must be < 1 \\(E = 1 has no peak\\)"},
+      {"SimCurvatureHugeNegative",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("curvature_longitudinal", "-1e300")));
+       },
+       "key 'simulation\\.tire\\.curvature_longitudinal': -1e\\+300 is outside the physical range of a "
+       "road vehicle, -10 to 1"},
+      {"SimAirDensityNegative",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("air_density_kg_m3", "-1.204")));
+       },
+       "key 'simulation\\.resistance\\.air_density_kg_m3': -1\\.204 is outside"},
+      {"SimDragAreaHuge",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(
+             d, file(d, "v.json", vehicle_with("drag_area_m2", "1.7976931348623157e308")));
+       },
+       "key 'simulation\\.resistance\\.drag_area_m2': 1\\.7976931348623157e\\+308 is outside"},
+      {"SimDriveTorqueZero",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("max_drive_torque_nm", "0")));
+       },
+       "key 'simulation\\.drivetrain\\.max_drive_torque_nm': 0 is outside the physical range of a road "
+       "vehicle, 10 to 1000000 N m"},
+      {"SimBrakeShareAboveOne",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("brake_share_front", "1.5")));
+       },
+       "key 'simulation\\.drivetrain\\.brake_share_front': 1\\.5 is outside"},
+      {"SimRangeInASweepPatch",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{
+             "sweep",
+             file(d, "s.json",
+                  R"({"name": "patch", "run": {"vehicle": ")" + kVehicle +
+                      R"("}, "cases": [{"name": "a", "simulate": {"maneuver": "dlc", "speed_kmh": 80,
+                      "vehicle_simulation_patch": {"tire": {"slip_stiffness_per_load": 1e-300}}}}]})"),
+             "--out", (d / "out").string()};
+       },
+       "key 'simulation\\.tire\\.slip_stiffness_per_load': 1e-300 is outside the physical range"},
+      {"SimRangeInASweepGrid",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{
+             "sweep",
+             file(d, "s.json",
+                  R"({"name": "grid", "run": {"vehicle": ")" + kVehicle +
+                      R"("}, "cases": [{"name": "a", "simulate": {"maneuver": "dlc", "speed_kmh": 80}}],
+                      "grid": [{"key": "simulation.tire.friction_load_sensitivity", "values": [-1e300]}]})"),
+             "--out", (d / "out").string()};
+       },
+       "key 'simulation\\.tire\\.friction_load_sensitivity': -1e\\+300 is outside"},
       // --- 4. duplicate JSON keys, in every JSON input ---
       {"DuplicateKeyRunConfig",
        [](const ScratchDir& d) {
@@ -309,7 +440,7 @@ TEST_P(InputClassesCatalogue, ExitsTwoWithOneLocatedMessageAndNoOutput) {
 INSTANTIATE_TEST_SUITE_P(Hardening, InputClassesCatalogue, ::testing::ValuesIn(catalogue()),
                          [](const auto& info) { return info.param.name; });
 
-TEST(InputClassesCatalogue, HasSeveralEntriesPerClass) { EXPECT_GE(catalogue().size(), 35u); }
+TEST(InputClassesCatalogue, HasSeveralEntriesPerClass) { EXPECT_GE(catalogue().size(), 55u); }
 
 // Files the reader used to reject (or misread) that carry the same data as the plain file: each gives
 // the plain file's table, byte for byte.
