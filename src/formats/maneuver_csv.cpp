@@ -13,9 +13,9 @@
 
 #include "sideslip/error.hpp"
 #include "sideslip/formats/closest_names.hpp"
-#include "sideslip/formats/vbo_reader.hpp"
 #include "sideslip/formats/message_text.hpp"
 #include "sideslip/formats/text_file.hpp"
+#include "sideslip/formats/vbo_reader.hpp"
 
 namespace sideslip {
 namespace {
@@ -27,13 +27,15 @@ struct Cell {
 
 bool is_space(char c) { return c == ' ' || c == '\t'; }
 
-// Splits one line at commas, trimming blanks around each cell. A cell may be quoted as in RFC 4180:
-// "a, b" is one cell holding a comma, "" inside quotes is a quote.
-std::vector<Cell> split_cells(std::string_view line) {
+// Splits one line at `separator` (',', ';' or a tab), trimming blanks around each cell (a tab is a
+// blank unless it separates). A cell may be quoted as in RFC 4180: "a, b" is one cell holding a
+// comma, "" inside quotes is a quote.
+std::vector<Cell> split_cells(std::string_view line, char separator = ',') {
+  const auto blank = [separator](char c) { return c == ' ' || (c == '\t' && separator != '\t'); };
   std::vector<Cell> cells;
   std::size_t i = 0;
   while (true) {
-    while (i < line.size() && is_space(line[i])) ++i;
+    while (i < line.size() && blank(line[i])) ++i;
     Cell cell{{}, i + 1};
     if (i < line.size() && line[i] == '"') {
       std::size_t j = i + 1;
@@ -53,23 +55,23 @@ std::vector<Cell> split_cells(std::string_view line) {
       // An unclosed quote keeps the cell as written; it fails as "not a number" where it matters.
       if (!closed) cell.text = std::string(line.substr(i));
       i = j;
-      while (i < line.size() && line[i] != ',') cell.text += line[i++];  // text after the closing quote
-      while (!cell.text.empty() && is_space(cell.text.back())) cell.text.pop_back();
+      while (i < line.size() && line[i] != separator) cell.text += line[i++];  // after the closing quote
+      while (!cell.text.empty() && blank(cell.text.back())) cell.text.pop_back();
     } else {
-      const std::size_t comma = std::min(line.find(',', i), line.size());
-      std::size_t e = comma;
-      while (e > i && is_space(line[e - 1])) --e;
+      const std::size_t end = std::min(line.find(separator, i), line.size());
+      std::size_t e = end;
+      while (e > i && blank(line[e - 1])) --e;
       cell.text = std::string(line.substr(i, e - i));
-      i = comma;
+      i = end;
     }
     cells.push_back(std::move(cell));
     if (i >= line.size()) break;
-    ++i;  // the comma
+    ++i;  // the separator
   }
   return cells;
 }
 
-enum class NumberStatus { kOk, kNotANumber, kNonFinite, kOutOfRange };
+enum class NumberStatus { kOk, kNotANumber, kNonFinite, kOutOfRange, kAmbiguous };
 
 NumberStatus parse_number(std::string_view text, double& value) {
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
@@ -80,6 +82,48 @@ NumberStatus parse_number(std::string_view text, double& value) {
   if (ec == std::errc::result_out_of_range) return NumberStatus::kOutOfRange;
   if (ec != std::errc()) return NumberStatus::kNotANumber;
   return std::isfinite(value) ? NumberStatus::kOk : NumberStatus::kNonFinite;
+}
+
+// The decimal mark of a number cell in a ';' or tab file: '.', ',' (Excel in many European
+// locales), or none (an integer, or a cell that is not a number).
+enum class DecimalMark { kNone, kPoint, kComma };
+
+// A cell of a ';' or tab file: "0,04" is 0.04 (one comma, no point); "0.04" is 0.04 too. A cell that
+// would be a number but holds more than one mark ("1,234,5", "1.234,5", "1.000.000": digit grouping,
+// which this reader does not guess) is ambiguous.
+NumberStatus parse_localized_number(std::string_view text, double& value, DecimalMark& mark) {
+  mark = DecimalMark::kNone;
+  std::size_t commas = 0, points = 0;
+  for (const char c : text) {
+    commas += c == ',';
+    points += c == '.';
+  }
+  if (commas + points > 1) {
+    const bool numeric_characters = std::all_of(text.begin(), text.end(), [](char c) {
+      return (c >= '0' && c <= '9') || c == ',' || c == '.' || c == '+' || c == '-' || c == 'e' || c == 'E';
+    });
+    const bool any_digit = std::any_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    return numeric_characters && any_digit ? NumberStatus::kAmbiguous : NumberStatus::kNotANumber;
+  }
+  if (commas == 0) {
+    const NumberStatus status = parse_number(text, value);
+    if (points > 0 && status != NumberStatus::kNotANumber) mark = DecimalMark::kPoint;
+    return status;
+  }
+  // The same text with a point, on the stack for any real number (a long cell goes to the heap).
+  char buffer[64];
+  std::string long_cell;
+  char* with_point = buffer;
+  if (text.size() > sizeof buffer) {
+    long_cell.assign(text);
+    with_point = long_cell.data();
+  } else {
+    std::copy(text.begin(), text.end(), buffer);
+  }
+  with_point[text.find(',')] = '.';
+  const NumberStatus status = parse_number(std::string_view(with_point, text.size()), value);
+  if (status != NumberStatus::kNotANumber) mark = DecimalMark::kComma;
+  return status;
 }
 
 struct Line {
@@ -111,19 +155,16 @@ std::string lower_case(std::string_view s) {
   return out;
 }
 
-// A header without a comma but with semicolons or tabs is another dialect: say which one.
-void reject_other_separators(const Line& header, std::size_t cells, const std::string& source) {
-  if (cells != 1) return;
-  for (const auto& [separator, name] : {std::pair{';', "semicolons (';')"}, std::pair{'\t', "tabs"}}) {
-    const auto count = std::count(header.text.begin(), header.text.end(), separator);
-    if (count > 0) {
-      throw InputError(
-          fmt::format("{}:{}: the header is separated by {} ({} of them) and has no comma: this reader needs "
-                      "comma-separated cells with '.' decimals (export the log as CSV with ',' separators)",
-                      source, header.number, name, count));
-    }
-  }
+// The separator is the header's: ',' when it holds a comma outside quotes (a tab there is a
+// blank), else ';' when it holds one, else a tab; a header of one name is a comma file.
+char separator_of(const Line& header) {
+  if (split_cells(header.text, ',').size() > 1) return ',';
+  if (header.text.find(';') != std::string_view::npos) return ';';
+  if (header.text.find('\t') != std::string_view::npos) return '\t';
+  return ',';
 }
+
+const char* mark_name(DecimalMark mark) { return mark == DecimalMark::kComma ? "','" : "'.'"; }
 
 }  // namespace
 
@@ -142,8 +183,29 @@ ManeuverTable parse_maneuver_csv(std::string_view text, const std::string& sourc
   ManeuverTable table;
   table.source = source;
   const Line& header = lines.front();
-  const std::vector<Cell> header_cells = split_cells(header.text);
-  reject_other_separators(header, header_cells.size(), source);
+  // A ';' or tab file may write its decimals with ',' (one mark for the whole file); a ',' file with '.'.
+  const char separator = separator_of(header);
+  const bool localized = separator != ',';
+  DecimalMark file_mark = DecimalMark::kNone;
+  std::size_t mark_line = 0, mark_column = 0;
+  const auto parse_cell = [&](const Cell& cell, std::size_t line, const std::string& name, double& value) {
+    if (!localized) return parse_number(cell.text, value);
+    DecimalMark mark = DecimalMark::kNone;
+    const NumberStatus status = parse_localized_number(cell.text, value, mark);
+    if (mark == DecimalMark::kNone || mark == file_mark) return status;
+    if (file_mark != DecimalMark::kNone) {
+      throw InputError(fmt::format(
+          "{}:{}:{}: decimal mark {} in '{}' (column '{}'), but the file's first decimal number (line {}, "
+          "column {}) uses {}: a file must use one decimal mark",
+          source, line, cell.column, mark_name(mark), quoted_for_message(cell.text), quoted_for_message(name),
+          mark_line, mark_column, mark_name(file_mark)));
+    }
+    file_mark = mark;
+    mark_line = line;
+    mark_column = cell.column;
+    return status;
+  };
+  const std::vector<Cell> header_cells = split_cells(header.text, separator);
   // Hashed, so that a header of 200 000 names is read in linear time (tests/bench/).
   std::unordered_set<std::string> seen;
   seen.reserve(header_cells.size());
@@ -166,11 +228,14 @@ ManeuverTable parse_maneuver_csv(std::string_view text, const std::string& sourc
   if (lines.size() > 1) {
     // A units row: header-like, not one cell a number (CarSim writes "s, km/h, ..."). A row with a
     // single bad cell among numbers is a data row and fails below with that cell's position.
-    const std::vector<Cell> cells = split_cells(lines[1].text);
+    const std::vector<Cell> cells = split_cells(lines[1].text, separator);
     bool any_number = false;
     for (const Cell& cell : cells) {
       double unused = 0.0;
-      any_number = any_number || parse_number(cell.text, unused) != NumberStatus::kNotANumber;
+      DecimalMark unused_mark = DecimalMark::kNone;
+      const NumberStatus status = localized ? parse_localized_number(cell.text, unused, unused_mark)
+                                            : parse_number(cell.text, unused);
+      any_number = any_number || status != NumberStatus::kNotANumber;
     }
     if (!any_number && !cells.front().text.empty()) {
       if (cells.size() != width) {
@@ -193,20 +258,21 @@ ManeuverTable parse_maneuver_csv(std::string_view text, const std::string& sourc
   table.line_of_row.reserve(lines.size() - first_data);
   for (std::size_t i = first_data; i < lines.size(); ++i) {
     const Line& line = lines[i];
-    const std::vector<Cell> cells = split_cells(line.text);
+    const std::vector<Cell> cells = split_cells(line.text, separator);
     if (cells.size() != width) {
       throw InputError(fmt::format("{}:{}: ragged row: {} cells, the header has {}", source, line.number,
                                    cells.size(), width));
     }
     for (std::size_t c = 0; c < width; ++c) {
       double value = 0.0;
-      const NumberStatus status = parse_number(cells[c].text, value);
+      const NumberStatus status = parse_cell(cells[c], line.number, table.names[c], value);
       // A bad cell is an error only if the column is used (trace_from_table): the first one of each
       // column is kept, its value is NaN.
       if (status != NumberStatus::kOk && table.cell_errors[c].empty()) {
-        const char* what = status == NumberStatus::kNotANumber ? "not a number"
-                           : status == NumberStatus::kNonFinite
-                               ? "not a finite number"
+        const char* what = status == NumberStatus::kNotANumber  ? "not a number"
+                           : status == NumberStatus::kNonFinite ? "not a finite number"
+                           : status == NumberStatus::kAmbiguous
+                               ? "ambiguous number: more than one decimal mark (digit grouping is not read)"
                                : "number out of range of a double (beyond 1.8e308 or below 4.9e-324)";
         table.cell_errors[c] =
             fmt::format("{}:{}:{}: {}: '{}' (column '{}')", source, line.number, cells[c].column, what,

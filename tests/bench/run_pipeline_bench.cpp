@@ -38,6 +38,15 @@ void BM_ParseCsv(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseCsv);
 
+// The same file as Excel writes it in many European locales: ';' separators, ',' decimals.
+void BM_ParseCsvSemicolonDecimalComma(benchmark::State& state) {
+  std::string text = file_text();
+  for (char& c : text) c = c == ',' ? ';' : c == '.' ? ',' : c;
+  for (auto _ : state) benchmark::DoNotOptimize(sideslip::parse_maneuver_csv(text, "bench.csv"));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+}
+BENCHMARK(BM_ParseCsvSemicolonDecimalComma);
+
 // A header of N columns and one row (issue 16: 200 000 columns took 106 s with the linear name
 // lookup; hashed, the time grows linearly with N).
 void BM_ParseWideHeader(benchmark::State& state) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -361,17 +362,60 @@ const std::vector<BadInput>& catalogue() {
        },
        "c\\.json: key 'input\\.max_log_mib': must be > 0"},
       // --- 7. messages that used to mislead ---
-      {"SemicolonSeparated",
+      // ';' and tab files are read (',' or '.' decimals, one per file); their ambiguities are errors.
+      {"SemicolonDigitGrouping",
        [](const ScratchDir& d) {
          return run_csv(
-             file(d, "semi.csv", "Time;Vx;Vy;AVz;Ax;Ay;Steer_L1\n0;80;0;0;0;0;0\n0,04;80;0;0;0;0;0\n"));
+             file(d, "semi.csv", "Time;Vx;Vy;AVz;Ax;Ay;Steer_L1\n0;80;0;0;0;0;0\n0,04;1,234,5;0;0;0;0;0\n"));
        },
-       "semi\\.csv:1: the header is separated by semicolons \\(';'\\) \\(6 of them\\) and has no comma"},
-      {"TabSeparated",
+       "semi\\.csv:3:6: ambiguous number: more than one decimal mark \\(digit grouping is not read\\): "
+       "'1,234,5' \\(column 'Vx'\\)"},
+      {"SemicolonPointAndCommaInOneCell",
        [](const ScratchDir& d) {
-         return run_csv(file(d, "tab.csv", "Time\tVx\tVy\tAVz\tAx\tAy\tSteer_L1\n0\t80\t0\t0\t0\t0\t0\n"));
+         return run_csv(
+             file(d, "semi.csv", "Time;Vx;Vy;AVz;Ax;Ay;Steer_L1\n0;80;0;0;0;0;0\n0,04;80;0;1.234,5;0;0;0\n"));
        },
-       "tab\\.csv:1: the header is separated by tabs \\(6 of them\\)"},
+       "semi\\.csv:3:11: ambiguous number: .*'1\\.234,5' \\(column 'AVz'\\)"},
+      {"SemicolonMixedDecimalMarks",
+       [](const ScratchDir& d) {
+         return run_csv(
+             file(d, "semi.csv", "Time;Vx;Vy;AVz;Ax;Ay;Steer_L1\n0;80,5;0;0;0;0;0\n0.04;80;0;0;0;0;0\n"));
+       },
+       "semi\\.csv:3:1: decimal mark '\\.' in '0\\.04' \\(column 'Time'\\), but the file's first decimal "
+       "number \\(line 2, column 3\\) uses ',': a file must use one decimal mark"},
+      {"SemicolonMixedMarksInAnUnusedColumn",
+       [](const ScratchDir& d) {
+         return run_csv(
+             file(d, "semi.csv",
+                  "Time;Vx;Vy;AVz;Ax;Ay;Steer_L1;Note\n0;80;0;0;0;0;0;1,5\n0,04;80;0;0;0;0;0;2.5\n"));
+       },
+       "semi\\.csv:3:[0-9]+: decimal mark '\\.' in '2\\.5' \\(column 'Note'\\)"},
+      {"SemicolonRaggedRow",
+       [](const ScratchDir& d) {
+         return run_csv(
+             file(d, "semi.csv", "Time;Vx;Vy;AVz;Ax;Ay;Steer_L1\n0;80;0;0;0;0;0\n0,04;80,0;0;0;0;0\n"));
+       },
+       "semi\\.csv:3: ragged row: 6 cells, the header has 7"},
+      {"SemicolonHeaderCommaRows",
+       [](const ScratchDir& d) {
+         return run_csv(file(d, "semi.csv", "Time;Vx;Vy;AVz;Ax;Ay;Steer_L1\n0,80,0,0,0,0,0\n"));
+       },
+       "semi\\.csv:2: ragged row: 1 cells, the header has 7"},
+      {"TabMixedDecimalMarks",
+       [](const ScratchDir& d) {
+         return run_csv(file(d, "tab.csv",
+                             "Time\tVx\tVy\tAVz\tAx\tAy\tSteer_L1\n0\t80.5\t0\t0\t0\t0\t0\n"
+                             "0,04\t80\t0\t0\t0\t0\t0\n"));
+       },
+       "tab\\.csv:3:1: decimal mark ',' in '0,04' \\(column 'Time'\\), but the file's first decimal number "
+       "\\(line 2, column 3\\) uses '\\.'"},
+      {"TabDigitGrouping",
+       [](const ScratchDir& d) {
+         return run_csv(file(d, "tab.csv",
+                             "Time\tVx\tVy\tAVz\tAx\tAy\tSteer_L1\n0\t80\t0\t0\t0\t0\t0\n"
+                             "0.04\t80\t0\t0\t0\t1.000.5\t0\n"));
+       },
+       "tab\\.csv:3:[0-9]+: ambiguous number: .*'1\\.000\\.5' \\(column 'Ay'\\)"},
       {"NumberBeyondADouble",
        [](const ScratchDir& d) {
          return run_csv(
@@ -440,7 +484,7 @@ TEST_P(InputClassesCatalogue, ExitsTwoWithOneLocatedMessageAndNoOutput) {
 INSTANTIATE_TEST_SUITE_P(Hardening, InputClassesCatalogue, ::testing::ValuesIn(catalogue()),
                          [](const auto& info) { return info.param.name; });
 
-TEST(InputClassesCatalogue, HasSeveralEntriesPerClass) { EXPECT_GE(catalogue().size(), 55u); }
+TEST(InputClassesCatalogue, HasSeveralEntriesPerClass) { EXPECT_GE(catalogue().size(), 60u); }
 
 // Files the reader used to reject (or misread) that carry the same data as the plain file: each gives
 // the plain file's table, byte for byte.
@@ -484,6 +528,46 @@ TEST(AcceptedInputs, VariantsOfThePlainFileGiveItsTable) {
     EXPECT_EQ(o.out, plain.out) << name;
   }
   (void)units;
+}
+
+// Excel exports in many European locales: ';' separators with ',' decimals (and ';' with '.', tabs with
+// either) give the table of their comma twin, byte for byte, as the .vbo reader's twin does.
+TEST(AcceptedInputs, SemicolonAndTabTwinsGiveThePlainTable) {
+  const ScratchDir dir("localized_twins");
+  const std::string plain_text = slurp(kGoodCsv);
+  const auto map_chars = [&](const std::function<std::string(char)>& f) {
+    std::string out;
+    for (char c : plain_text) out += f(c);
+    return out;
+  };
+  const std::vector<std::pair<std::string, std::string>> twins = {
+      {"semicolon_decimal_comma.csv", map_chars([](char c) {
+         return std::string(1, c == ',' ? ';' : c == '.' ? ',' : c);
+       })},
+      {"semicolon_decimal_point.csv", map_chars([](char c) { return std::string(1, c == ',' ? ';' : c); })},
+      {"tab_decimal_comma.csv", map_chars([](char c) {
+         return c == ' ' ? std::string() : std::string(1, c == ',' ? '\t' : c == '.' ? ',' : c);
+       })},
+      {"tab_decimal_point.csv",
+       map_chars([](char c) { return c == ' ' ? std::string() : std::string(1, c == ',' ? '\t' : c); })},
+      {"semicolon_decimal_comma_crlf.csv", map_chars([](char c) {
+         return c == '\n' ? std::string("\r\n") : std::string(1, c == ',' ? ';' : c == '.' ? ',' : c);
+       })},
+  };
+  const fs::path plain_trace = dir / "plain_trace.csv";
+  const Outcome plain =
+      run_sideslip({"run", kGoodCsv, "--vehicle", kVehicle, "--trace", plain_trace.string()}, dir.path());
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  for (const auto& [name, content] : twins) {
+    ASSERT_NE(content, plain_text) << name;
+    if (name.find("point") != std::string::npos) ASSERT_EQ(content.find(','), std::string::npos) << name;
+    const fs::path trace = dir / (name + ".trace.csv");
+    const Outcome o = run_sideslip(
+        {"run", file(dir, name, content), "--vehicle", kVehicle, "--trace", trace.string()}, dir.path());
+    EXPECT_EQ(o.code, 0) << name << ": " << o.err;
+    EXPECT_EQ(o.out, plain.out) << name;
+    EXPECT_EQ(slurp(trace), slurp(plain_trace)) << name;
+  }
 }
 
 // The units row is converted: time in milliseconds and speeds in mph give the table of the same log in

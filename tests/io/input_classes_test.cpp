@@ -196,13 +196,6 @@ TEST(Lines, CrOnlyLineEndsAndCommentsAboveTheHeader) {
   EXPECT_EQ(table.cell_errors[2], "m.csv:6:11: not a number: 'x' (column 'Vy')");
 }
 
-TEST(Lines, OtherSeparatorsAreNamed) {
-  EXPECT_EQ(error_of([] { parse_maneuver_csv("Time;Vx\n0;1\n", "m.csv"); }).substr(0, 57),
-            "m.csv:1: the header is separated by semicolons (';') (1 o");
-  EXPECT_EQ(error_of([] { parse_maneuver_csv("Time\tVx\n0\t1\n", "m.csv"); }).substr(0, 43),
-            "m.csv:1: the header is separated by tabs (1");
-}
-
 // 200 000 columns: read with hashed names (the old linear search took minutes; no time is asserted,
 // tests/bench/run_pipeline_bench.cpp measures it). A duplicate at the far end is still found.
 TEST(WideHeader, TwoHundredThousandColumnsAndADuplicateAtTheEnd) {
