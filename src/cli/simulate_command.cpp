@@ -110,9 +110,8 @@ void run_simulate(const SimulateArgs& args) {
           : fmt::format(", min lane margin {:.3f} m ({})", s.min_lane_margin_m, s.min_lane_margin_section)));
   if (s.diverged) {
     throw InputError(fmt::format(
-        "{}: the integration diverged at t = {:.3f} s (a state became non-finite): the vehicle has a mode "
-        "faster than the integration step {} s resolves (a very light wheel, a strong damper on a light "
-        "body); check the vehicle file's simulation section or give a smaller --integration-step-s",
+        "{}: the simulation diverged at t = {:.3f} s (a state became non-finite; not a spin-out): a vehicle "
+        "value at the edge of its range, or the integration step {} s too long for it (--integration-step-s)",
         args.output, s.simulated_s, args.integration_step_s));
   }
   if (s.spun_out)

@@ -109,8 +109,8 @@ void prepare_truth(Truth& t) {
     t.spun_out_at_s = result.summary.simulated_s;
     if (result.summary.diverged) {  // never skipped: not a spin-out but a step too long for the vehicle
       throw InputError(fmt::format(
-          "case '{}': the integration diverged after {:.3f} s (a state became non-finite): the vehicle has "
-          "a mode faster than simulate.integration_step_s = {} s resolves",
+          "case '{}': the simulation diverged after {:.3f} s (a state became non-finite; not a spin-out): a "
+          "vehicle value at the edge of its range, or simulate.integration_step_s = {} s too long for it",
           t.case_name, result.summary.simulated_s, options.integration_step_s));
     }
     if (result.summary.spun_out && !s.skip_if_spun_out) {

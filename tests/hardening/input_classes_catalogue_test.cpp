@@ -560,7 +560,9 @@ TEST(AcceptedInputs, SemicolonAndTabTwinsGiveThePlainTable) {
   ASSERT_EQ(plain.code, 0) << plain.err;
   for (const auto& [name, content] : twins) {
     ASSERT_NE(content, plain_text) << name;
-    if (name.find("point") != std::string::npos) ASSERT_EQ(content.find(','), std::string::npos) << name;
+    if (name.find("point") != std::string::npos) {
+      ASSERT_EQ(content.find(','), std::string::npos) << name;
+    }
     const fs::path trace = dir / (name + ".trace.csv");
     const Outcome o = run_sideslip(
         {"run", file(dir, name, content), "--vehicle", kVehicle, "--trace", trace.string()}, dir.path());

@@ -45,8 +45,9 @@ struct SimOptions {
 struct SimSummary {
   bool completed = false;  // reached the end without spinning out
   bool spun_out = false;   // |β| exceeded kSpinOutBeta_rad or vx fell below 2 m/s
-  // A state became non-finite (then spun_out is set too): not a spin-out but the explicit RK4 step
-  // too long for a fast mode of this vehicle (a very light wheel, a strong damper on a light body).
+  // A state became non-finite (then spun_out is set too): not a spin-out but a breakdown of the
+  // model or the integration (a NaN from the tire law, a step that overflows at once). A slower
+  // blow-up usually trips the spin-out checks first and is reported as spun_out alone.
   bool diverged = false;
   double simulated_s = 0.0;
   double peak_abs_beta_rad = 0.0;
