@@ -101,6 +101,12 @@ void run_simulate(const SimulateArgs& args) {
       std::isnan(s.min_lane_margin_m)
           ? std::string()
           : fmt::format(", min lane margin {:.3f} m ({})", s.min_lane_margin_m, s.min_lane_margin_section)));
+  if (s.diverged) {
+    throw InputError(fmt::format(
+        "{}: the simulation diverged at t = {:.3f} s (a state became non-finite; not a spin-out): a vehicle "
+        "value at the edge of its range, or the integration step {} s too long for it (--integration-step-s)",
+        args.output, s.simulated_s, args.integration_step_s));
+  }
   if (s.spun_out)
     throw InputError(fmt::format("{}: the vehicle spun out; the CSV holds the run up to there", args.output));
 }
