@@ -14,7 +14,6 @@ namespace sideslip {
 namespace {
 
 using fusion::Covariance;
-using fusion::MeasurementRow;
 using fusion::State;
 
 using detail::require_non_negative;
@@ -75,25 +74,46 @@ const FusionSettings& checked(const FusionSettings& f) {
 }
 
 // One scalar measurement update in Joseph form, P = (I − K H) P (I − K H)ᵀ + K R Kᵀ, which keeps P
-// symmetric positive semi-definite whatever the rounding. Returns false (no update) when S is not a
-// positive finite number.
+// symmetric positive semi-definite whatever the rounding. Expanded, with ph = P Hᵀ and S = H ph + R,
+//   P = P − K phᵀ − ph Kᵀ + S K Kᵀ
+// exactly for any gain K (no K = ph/S assumed), in n² operations instead of two n³ products, and
+// symmetric by construction. Returns false (no update) when S is not a positive finite number.
 struct ScalarUpdate {
   bool valid = false;
   double innovation_variance = 0.0;
   State gain = State::Zero();
 };
-ScalarUpdate scalar_update(State& x, Covariance& p, const MeasurementRow& h, double innovation,
+ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph, double innovation,
                            double variance) {
   ScalarUpdate out;
-  const State ph = p * h.transpose();              // P Hᵀ
-  out.innovation_variance = h.dot(ph) + variance;  // S = H P Hᵀ + R
+  out.innovation_variance = h_ph + variance;  // S = H P Hᵀ + R
   if (!(out.innovation_variance > 0.0) || !std::isfinite(out.innovation_variance)) return out;
   out.gain = ph / out.innovation_variance;  // K
   x += out.gain * innovation;
-  const Covariance i_kh = Covariance::Identity() - out.gain * h;
-  p = i_kh * p * i_kh.transpose() + variance * out.gain * out.gain.transpose();
-  p = 0.5 * (p + p.transpose()).eval();
+  const State s_gain = out.innovation_variance * out.gain;  // S K
+  for (int j = 0; j < fusion::kStateSize; ++j) {
+    for (int i = j; i < fusion::kStateSize; ++i) {
+      const double value = p(i, j) - out.gain(i) * ph(j) - ph(i) * out.gain(j) + s_gain(i) * out.gain(j);
+      p(i, j) = value;
+      p(j, i) = value;
+    }
+  }
   out.valid = true;
+  return out;
+}
+
+// F P Fᵀ for the fusion model's F, whose rows below kVy are those of the identity (random walks):
+// F = I + E with E nonzero in its first two rows only, so F P Fᵀ = P + E P + P Eᵀ + E P Eᵀ, and only
+// the first two rows and columns change. 4n² operations instead of two n³ products.
+Covariance propagate_covariance(const Covariance& f, const Covariance& p) {
+  constexpr int kMoving = 2;  // rows of F that are not the identity's: vx, vy
+  Eigen::Matrix<double, kMoving, fusion::kStateSize> e = f.topRows<kMoving>();
+  e.leftCols<kMoving>() -= Eigen::Matrix<double, kMoving, kMoving>::Identity();
+  const Eigen::Matrix<double, kMoving, fusion::kStateSize> ep = e * p;  // E P
+  Covariance out = p;
+  out.topRows<kMoving>() += ep;
+  out.leftCols<kMoving>() += ep.transpose();
+  out.topLeftCorner<kMoving, kMoving>() += ep * e.transpose();
   return out;
 }
 
@@ -183,11 +203,10 @@ Estimate FusionEkf::step(const Measurement& m) {
   Covariance p = prior_covariance_;
 
   // 3. Speed update: y1 = vx,t, H1 = [1 0 0 0], R1 = σv² (paper eqs 15-17, 22-24).
-  MeasurementRow h_speed = MeasurementRow::Zero();
-  h_speed(fusion::kVx) = 1.0;
   const double speed_innovation = m.speed_mps - x(fusion::kVx);
-  const ScalarUpdate speed =
-      scalar_update(x, p, h_speed, speed_innovation, fusion_.speed_noise_mps * fusion_.speed_noise_mps);
+  const State p_h_speed = p.col(fusion::kVx);  // P H1ᵀ with H1 = e_vx
+  const ScalarUpdate speed = scalar_update(x, p, p_h_speed, p_h_speed(fusion::kVx), speed_innovation,
+                                           fusion_.speed_noise_mps * fusion_.speed_noise_mps);
 
   // 4. Tire-model pseudo-measurement: y2 = ay,m, h(x), H2 from fusion_model.hpp.
   bool tire_valid = false;
@@ -199,7 +218,9 @@ Estimate FusionEkf::step(const Measurement& m) {
     const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation);  // R2,nom
     tire_innovation = m.ay_mps2 - lateral.ay_mps2;                                           // ν2
     double variance = nominal_variance;
-    const double nominal_s = lateral.jacobian.dot(p * lateral.jacobian.transpose()) + nominal_variance;
+    const State p_h_tire = p * lateral.jacobian.transpose();  // P H2ᵀ
+    const double h_p_h_tire = lateral.jacobian.dot(p_h_tire);
+    const double nominal_s = h_p_h_tire + nominal_variance;
     if (fusion_.consistency_monitor && nominal_s > 0.0 && std::isfinite(nominal_s)) {
       diverged = monitor_.add(tire_innovation * tire_innovation / nominal_s);
     }
@@ -210,7 +231,7 @@ Estimate FusionEkf::step(const Measurement& m) {
       }
       variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
     }
-    tire = scalar_update(x, p, lateral.jacobian, tire_innovation, variance);
+    tire = scalar_update(x, p, p_h_tire, h_p_h_tire, tire_innovation, variance);
     tire_valid = tire.valid;
     // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).
     // The tires delivered the measured acceleration, so their peak is at least that: µ ≥ |a_m|/g.
@@ -263,15 +284,21 @@ Estimate FusionEkf::step(const Measurement& m) {
   const Covariance f = model_.transition_jacobian(x, m, settings_.period_s);  // F
   const fusion::NoiseInput g = model_.noise_input(x, settings_.period_s);     // Γ1
   prior_state_ = model_.predict(x, m, settings_.period_s);
-  prior_covariance_ = f * p * f.transpose() + g * input_noise_ * g.transpose();
+  prior_covariance_ = propagate_covariance(f, p);
+  // Γ1 Q Γ1ᵀ: Γ1 is nonzero in the vx, vy rows only (fusion_model.cpp), Q diagonal.
+  const Eigen::Matrix<double, 2, fusion::kInputNoiseSize> g_moving = g.topRows<2>();
+  prior_covariance_.topLeftCorner<2, 2>() += g_moving * input_noise_ * g_moving.transpose();
   if (tire_valid) {
     // n_ay is in both w_k and v_tire,k: C = E[Γ1 w v_tire] = Γ1(:, n_ay) σa². Conditioning x_{k+1} on
     // ν2 with that cross-covariance adds C S2⁻¹ ν2 to the mean and −(F K2 Cᵀ + C K2ᵀ Fᵀ + C S2⁻¹ Cᵀ) to M.
-    const fusion::State c = g.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise, fusion::kAyNoise);
+    // C is nonzero in the vx, vy rows only (those of Γ1), so the three terms touch those rows/columns.
+    const Eigen::Vector2d c =
+        g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise, fusion::kAyNoise);
     const fusion::State fk = f * tire.gain;
-    prior_state_ += c * (tire_innovation / tire.innovation_variance);
-    prior_covariance_ -=
-        fk * c.transpose() + c * fk.transpose() + c * c.transpose() / tire.innovation_variance;
+    prior_state_.head<2>() += c * (tire_innovation / tire.innovation_variance);
+    prior_covariance_.leftCols<2>() -= fk * c.transpose();
+    prior_covariance_.topRows<2>() -= c * fk.transpose();
+    prior_covariance_.topLeftCorner<2, 2>() -= c * c.transpose() / tire.innovation_variance;
   }
   prior_covariance_(fusion::kAyBias, fusion::kAyBias) +=
       fusion_.bias_random_walk_mps2_sqrt_s * fusion_.bias_random_walk_mps2_sqrt_s * settings_.period_s;

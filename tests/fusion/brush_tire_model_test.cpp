@@ -94,6 +94,28 @@ TEST(FusionModel, JacobiansMatchCentralDifferences) {
   }
 }
 
+// The filter propagates P with F = I + E, E nonzero in the vx, vy rows only, and adds Γ1 Q Γ1ᵀ to the
+// (vx, vy) block only (fusion_ekf.cpp): every other state is a random walk, whose rows of F are the
+// identity's and of Γ1 zero, whatever the state and the inputs.
+TEST(FusionModel, OnlyTheVelocityRowsOfTheTransitionDifferFromTheIdentity) {
+  const fusion::FusionModel model(test::big_suv());
+  for (int trial = 0; trial < 20; ++trial) {
+    fusion::State x;
+    x << 5.0 + trial, -0.5 + 0.05 * trial, 0.3, -0.02, 0.5 + 0.04 * trial, 0.8 + 0.02 * trial, 0.1;
+    Measurement m;
+    m.yaw_rate_rad_s = -0.4 + 0.04 * trial;
+    m.ax_mps2 = 1.0 - 0.1 * trial;
+    m.ay_mps2 = -6.0 + 0.6 * trial;
+    m.steer_rad = 0.01 * trial;
+    const fusion::Covariance f = model.transition_jacobian(x, m, 0.04);
+    const fusion::NoiseInput g = model.noise_input(x, 0.04);
+    for (int i = fusion::kVy + 1; i < fusion::kStateSize; ++i) {
+      for (int j = 0; j < fusion::kStateSize; ++j) EXPECT_EQ(f(i, j), i == j ? 1.0 : 0.0) << i << "," << j;
+      for (int j = 0; j < fusion::kInputNoiseSize; ++j) EXPECT_EQ(g(i, j), 0.0) << i << "," << j;
+    }
+  }
+}
+
 TEST(FusionModel, LinearRangeMatchesTheBicycleModelLateralAcceleration) {
   // For small slip the brush law is −C α: h must equal row 1 of Aoki's C_b, D_b (paper eq 3) times vx β.
   const VehicleParams v = test::big_suv();
