@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <string>
 
 #include "sideslip/estimators/estimator_factory.hpp"
@@ -159,6 +159,9 @@ EstimatorSettings estimator_settings_from_json(JsonObjectReader& r, EstimatorSet
     u.yaw_rate_noise_rad_s = deg_to_rad_or(*f, "yaw_rate_noise_deg_s", u.yaw_rate_noise_rad_s, true);
     u.accel_noise_mps2 = f->positive_number_or("accel_noise_mps2", u.accel_noise_mps2);
     u.speed_noise_mps = f->positive_number_or("speed_noise_mps", u.speed_noise_mps);
+    u.measured_input_noise = f->boolean_or("measured_input_noise", u.measured_input_noise);
+    u.input_noise_window_s = f->positive_number_or("input_noise_window_s", u.input_noise_window_s);
+    u.input_noise_threshold = f->positive_number_or("input_noise_threshold", u.input_noise_threshold);
     u.tire_model_noise_mps2 = f->positive_number_or("tire_model_noise_mps2", u.tire_model_noise_mps2);
     u.saturation_noise_mps2 = f->non_negative_number_or("saturation_noise_mps2", u.saturation_noise_mps2);
     u.initial_friction = f->positive_number_or("initial_friction", u.initial_friction);
@@ -190,7 +193,8 @@ EstimatorSettings estimator_settings_from_json(JsonObjectReader& r, EstimatorSet
     u.consistency_window_s = f->positive_number_or("consistency_window_s", u.consistency_window_s);
     u.consistency_probability = f->positive_number_or("consistency_probability", u.consistency_probability);
     if (!(u.consistency_probability > 0.5 && u.consistency_probability < 1.0))
-      f->fail("consistency_probability", fmt::format("must be in (0.5, 1) (got {})", u.consistency_probability));
+      f->fail("consistency_probability",
+              fmt::format("must be in (0.5, 1) (got {})", u.consistency_probability));
     u.initial_vx_std_mps = f->positive_number_or("initial_vx_std_mps", u.initial_vx_std_mps);
     u.initial_vy_std_mps = f->positive_number_or("initial_vy_std_mps", u.initial_vy_std_mps);
     f->finish();
@@ -235,6 +239,9 @@ nlohmann::json estimator_settings_to_json(const EstimatorSettings& s) {
            {{"yaw_rate_noise_deg_s", rad_to_printed_deg(s.fusion.yaw_rate_noise_rad_s)},
             {"accel_noise_mps2", s.fusion.accel_noise_mps2},
             {"speed_noise_mps", s.fusion.speed_noise_mps},
+            {"measured_input_noise", s.fusion.measured_input_noise},
+            {"input_noise_window_s", s.fusion.input_noise_window_s},
+            {"input_noise_threshold", s.fusion.input_noise_threshold},
             {"tire_model_noise_mps2", s.fusion.tire_model_noise_mps2},
             {"saturation_noise_mps2", s.fusion.saturation_noise_mps2},
             {"initial_friction", s.fusion.initial_friction},

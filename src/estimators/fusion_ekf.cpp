@@ -13,6 +13,8 @@
 namespace sideslip {
 namespace {
 
+double square(double x) { return x * x; }
+
 using fusion::Covariance;
 using fusion::State;
 
@@ -63,6 +65,11 @@ const FusionSettings& checked(const FusionSettings& f) {
   require_non_negative(f.road_gravity_random_walk_mps2_sqrt_s,
                        "estimators.fusion.road_gravity_random_walk_mps2_sqrt_s");
   require_positive(f.consistency_window_s, "estimators.fusion.consistency_window_s");
+  require_positive(f.input_noise_window_s, "estimators.fusion.input_noise_window_s");
+  if (!(f.input_noise_threshold > 1.0)) {
+    throw InputError(fmt::format("key 'estimators.fusion.input_noise_threshold': must be > 1, got {}",
+                                 f.input_noise_threshold));
+  }
   if (!(f.consistency_probability > 0.5 && f.consistency_probability < 1.0)) {
     throw InputError(
         fmt::format("key 'estimators.fusion.consistency_probability': must be in (0.5, 1), got {}",
@@ -130,6 +137,17 @@ std::size_t monitor_window_steps(const FusionSettings& settings, double period_s
       std::clamp(steps, 10.0, static_cast<double>(ConsistencyMonitor::kMaxWindowSteps)));
 }
 
+// The excess of a measured white variance over the model's, (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
+// with q = σ̂²/σ_ref² (fusion_ekf.cpp, step 1b).
+double measured_excess_variance(double reference, double measured, double threshold) {
+  const double ratio = measured / reference;
+  return std::max(0.0, measured - reference) * std::clamp((ratio - 1.0) / (threshold - 1.0), 0.0, 1.0);
+}
+
+double noise_weight(const FusionSettings& settings, double period_s) {
+  return std::min(1.0, period_s / settings.input_noise_window_s);
+}
+
 double tire_model_variance_mps2(const FusionSettings& settings, double utilisation) {
   const double saturation_std = settings.saturation_noise_mps2 * utilisation * utilisation;
   return settings.tire_model_noise_mps2 * settings.tire_model_noise_mps2 + saturation_std * saturation_std;
@@ -140,11 +158,14 @@ FusionEkf::FusionEkf(const VehicleParams& vehicle, const EstimatorSettings& sett
     : settings_(settings),
       fusion_(checked(fusion)),
       model_(vehicle),
-      monitor_(monitor_window_steps(fusion, settings.period_s), fusion.consistency_probability) {
+      monitor_(monitor_window_steps(fusion, settings.period_s), fusion.consistency_probability),
+      yaw_rate_noise_(square(fusion.yaw_rate_noise_rad_s), noise_weight(fusion, settings.period_s)),
+      ax_noise_(square(fusion.accel_noise_mps2), noise_weight(fusion, settings.period_s)),
+      ay_noise_(square(fusion.tire_model_noise_mps2), noise_weight(fusion, settings.period_s)) {
   detail::validate_common(vehicle, settings);
-  const double ar = fusion.yaw_rate_noise_rad_s;
-  const double aa = fusion.accel_noise_mps2;
-  input_noise_ = Eigen::Vector3d(ar * ar, aa * aa, aa * aa).asDiagonal();
+  nominal_input_noise_ = Eigen::Vector3d(square(fusion.yaw_rate_noise_rad_s), square(fusion.accel_noise_mps2),
+                                         square(fusion.accel_noise_mps2));
+  input_noise_ = nominal_input_noise_;
 }
 
 void FusionEkf::reset(const Measurement& first) {
@@ -175,6 +196,11 @@ void FusionEkf::reset(const Measurement& first) {
   max_variance_(fusion::kVy) = std::max(max_variance_(fusion::kVy), 100.0);
   monitor_.clear();
   innovation_ratio_ = 1.0;
+  yaw_rate_noise_.reset();
+  ax_noise_.reset();
+  ay_noise_.reset();
+  input_noise_ = nominal_input_noise_;
+  ay_excess_noise_ = 0.0;
   last_ = Estimate{};
   last_.vx_mps = prior_state_(fusion::kVx);
 }
@@ -183,6 +209,26 @@ Estimate FusionEkf::step(const Measurement& m) {
   // 1. Invalid input: hold everything.
   if (!detail::valid_sample(m)) {
     return detail::held_after_fault(last_);
+  }
+  // 1b. The sensors' noise as measured (difference_noise_estimator.hpp). Each signal's white variance
+  // σ̂² against the one the model expects, σ_ref²: σr², σa², and for ay,m the linear-range tire-model
+  // variance σ0² (v_tire contains n_ay; the saturation part (σsat ρ²)² stands for the brush law's
+  // systematic error near the limit, slow on a real car, not in second differences; on the REVS
+  // calibration part σ0² as the reference gave 0.255 / 1.31°, R2,nom(ρ) averaged alike 0.395 / 3.18°).
+  // With q = σ̂²/σ_ref², the excess
+  //   (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
+  // is noise the settings do not know of, added to Q (and for ay to R2): all of it beyond q = κ,
+  // continuous, and only (q − 1)² σ_ref²/(κ − 1) where σ̂² scatters around σ_ref² on consistent data
+  // (about ±20 %; a plain max(0, σ̂² − σ_ref²) would inflate Q there).
+  if (fusion_.measured_input_noise) {
+    input_noise_(fusion::kYawRateNoise) =
+        nominal_input_noise_(fusion::kYawRateNoise) +
+        measured_excess(nominal_input_noise_(fusion::kYawRateNoise), yaw_rate_noise_.add(m.yaw_rate_rad_s));
+    input_noise_(fusion::kAxNoise) =
+        nominal_input_noise_(fusion::kAxNoise) +
+        measured_excess(nominal_input_noise_(fusion::kAxNoise), ax_noise_.add(m.ax_mps2));
+    ay_excess_noise_ = measured_excess(square(fusion_.tire_model_noise_mps2), ay_noise_.add(m.ay_mps2));
+    input_noise_(fusion::kAyNoise) = nominal_input_noise_(fusion::kAyNoise) + ay_excess_noise_;
   }
   Estimate out;
   // 2. Low speed: slip angles and β = vy/vx are meaningless.
@@ -215,8 +261,10 @@ Estimate FusionEkf::step(const Measurement& m) {
   double tire_innovation = 0.0;
   if (x(fusion::kVx) >= settings_.min_speed_mps) {
     const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
-    const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation);  // R2,nom
-    tire_innovation = m.ay_mps2 - lateral.ay_mps2;                                           // ν2
+    // R2,nom, plus the accelerometer noise beyond the nominal σa (n_ay is part of v_tire).
+    // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
+    const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
+    tire_innovation = m.ay_mps2 - lateral.ay_mps2;  // ν2
     double variance = nominal_variance;
     const State p_h_tire = p * lateral.jacobian.transpose();  // P H2ᵀ
     const double h_p_h_tire = lateral.jacobian.dot(p_h_tire);
@@ -287,13 +335,12 @@ Estimate FusionEkf::step(const Measurement& m) {
   prior_covariance_ = propagate_covariance(f, p);
   // Γ1 Q Γ1ᵀ: Γ1 is nonzero in the vx, vy rows only (fusion_model.cpp), Q diagonal.
   const Eigen::Matrix<double, 2, fusion::kInputNoiseSize> g_moving = g.topRows<2>();
-  prior_covariance_.topLeftCorner<2, 2>() += g_moving * input_noise_ * g_moving.transpose();
+  prior_covariance_.topLeftCorner<2, 2>() += g_moving * input_noise_.asDiagonal() * g_moving.transpose();
   if (tire_valid) {
     // n_ay is in both w_k and v_tire,k: C = E[Γ1 w v_tire] = Γ1(:, n_ay) σa². Conditioning x_{k+1} on
     // ν2 with that cross-covariance adds C S2⁻¹ ν2 to the mean and −(F K2 Cᵀ + C K2ᵀ Fᵀ + C S2⁻¹ Cᵀ) to M.
     // C is nonzero in the vx, vy rows only (those of Γ1), so the three terms touch those rows/columns.
-    const Eigen::Vector2d c =
-        g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise, fusion::kAyNoise);
+    const Eigen::Vector2d c = g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise);
     const fusion::State fk = f * tire.gain;
     prior_state_.head<2>() += c * (tire_innovation / tire.innovation_variance);
     prior_covariance_.leftCols<2>() -= fk * c.transpose();

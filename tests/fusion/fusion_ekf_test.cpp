@@ -195,6 +195,9 @@ TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;
   fs.adaptive_tire_noise = false;
+  // The measured sensor noise is a departure from the model too: its estimate scatters around the
+  // expected white variance and inflates Q a little (NEES 3.50-3.81 with it); tested on its own below.
+  fs.measured_input_noise = false;
   fs.initial_friction_std = 0.0;
   fs.friction_random_walk_sqrt_s = 0.0;
   // k known too: with σk0 = 0.3 the first-order linearisation of the bilinear k·α(vy) term makes the EKF
@@ -233,6 +236,58 @@ TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
     EXPECT_GT(mean, low) << "t = " << check_times[c];
     EXPECT_LT(mean, high) << "t = " << check_times[c];
     std::printf("NEES at t = %.0f s: %.3f (95%% interval [%.3f, %.3f])\n", check_times[c], mean, low, high);
+  }
+}
+
+// Sensors ten times noisier than the settings say (σa 0.6 m/s² against 0.06, on ax and ay; the data's
+// tire-model error as the filter's R2 assumes): with the sensors' noise measured online
+// (measured_input_noise) the filter is consistent again, E[ẽ²] = P for vy: over 200 seeded runs and
+// the steps of 10-20 s (the estimate settled, τ = 2 s), √(Σ ẽvy² / Σ Pvy) is within 10 % of 1; with the
+// nominal noise the filter's σvy is more than two times too small (measured 2.3).
+TEST(FusionEkf, MeasuredSensorNoiseKeepsTheFilterConsistentOnNoisierSensors) {
+  const VehicleParams v = test::big_suv();
+  FusionSettings filter;
+  filter.adaptive_tire_noise = false;
+  filter.consistency_monitor = false;  // its resets would hide the inconsistency being measured
+  filter.initial_friction_std = 0.0;
+  filter.friction_random_walk_sqrt_s = 0.0;
+  filter.initial_cornering_scale_std = 0.0;
+  filter.cornering_scale_random_walk_sqrt_s = 0.0;
+  FusionSettings data = filter;
+  data.accel_noise_mps2 = 0.6;
+  // Model error variance R2 − σa² equal in both: σ0,data² − 0.6² = σ0,filter² − 0.06².
+  data.tire_model_noise_mps2 =
+      std::sqrt(filter.tire_model_noise_mps2 * filter.tire_model_noise_mps2 - 0.06 * 0.06 + 0.6 * 0.6);
+  const int runs = 200;
+  for (const bool measured : {true, false}) {
+    filter.measured_input_noise = measured;
+    double error_sq = 0.0, variance = 0.0;
+    for (int run = 0; run < runs; ++run) {
+      Rng init(derive_stream_seed(11, run, 99));
+      test::GeneratorOptions o;
+      o.seed = derive_stream_seed(11, run, 1);
+      o.duration_s = 20.04;
+      o.initial << 20.0 + filter.initial_vx_std_mps * init.normal(),
+          filter.initial_vy_std_mps * init.normal(), filter.initial_bias_std_mps2 * init.normal(),
+          filter.initial_scale_std * init.normal(), filter.initial_friction, 1.0, 0.0;
+      const auto samples = test::generate(v, data, slalom(0.1, 4.0), o);
+      FusionEkf ekf(v, base_settings(), filter);
+      ekf.reset(test::first_measurement(20.0));
+      for (const auto& s : samples) {
+        ekf.step(s.measurement);
+        if (s.measurement.time_s >= 10.0) {
+          error_sq += std::pow(ekf.state()(kVy) - s.truth(kVy), 2);
+          variance += ekf.covariance()(kVy, kVy);
+        }
+      }
+    }
+    const double ratio = std::sqrt(error_sq / variance);
+    std::printf("measured noise %s: rms vy error / filter sigma_vy = %.3f\n", measured ? "on" : "off", ratio);
+    if (measured) {
+      EXPECT_NEAR(ratio, 1.0, 0.1);
+    } else {
+      EXPECT_GT(ratio, 2.0);
+    }
   }
 }
 
@@ -523,6 +578,10 @@ TEST(FusionEkf, ConsistencyMonitorDetectsAWrongVehicleAndAnUnmodelledBank) {
   auto run = [&](bool monitor, std::size_t& resets) {
     FusionSettings f = fs;
     f.consistency_monitor = monitor;
+    // The generator's tire-model error is white and grows with the utilisation (σsat ρ², up to 2 m/s²
+    // here); the measured sensor noise would take it for accelerometer noise and widen R2 until nothing
+    // is inconsistent (0 resets). This test is about the monitor, so the noise stays as told.
+    f.measured_input_noise = false;
     FusionEkf ekf(v, base_settings(), f);
     ekf.reset(test::first_measurement(20.0));
     double sum = 0.0;

@@ -42,7 +42,8 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
                  "road_gravity_random_walk_mps2_sqrt_s": 0.02, "initial_cornering_scale_std": 0.25,
                  "cornering_scale_random_walk_sqrt_s": 0.01, "min_cornering_scale": 0.5,
                  "max_cornering_scale": 1.8, "consistency_monitor": false, "consistency_window_s": 1.5,
-                 "consistency_probability": 0.999},
+                 "consistency_probability": 0.999, "measured_input_noise": false, "input_noise_window_s": 3,
+                 "input_noise_threshold": 3},
       "ukf": {"alpha": 0.5, "beta": 1, "kappa": 1}},
     "calibration": {"mode": "window", "start_s": 0.5, "end_s": 2.5, "max_yaw_rate_deg_s": 2,
                     "max_steer_deg": 1, "max_speed_rate_mps2": 0.5, "min_duration_s": 2}
@@ -67,6 +68,9 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
   EXPECT_FALSE(c.estimators.fusion.consistency_monitor);
   EXPECT_EQ(c.estimators.fusion.consistency_window_s, 1.5);
   EXPECT_EQ(c.estimators.fusion.consistency_probability, 0.999);
+  EXPECT_FALSE(c.estimators.fusion.measured_input_noise);
+  EXPECT_EQ(c.estimators.fusion.input_noise_window_s, 3.0);
+  EXPECT_EQ(c.estimators.fusion.input_noise_threshold, 3.0);
   EXPECT_EQ(c.estimators.ukf.kappa, 1.0);
   EXPECT_EQ(c.calibration.mode, CalibrationSettings::Mode::kWindow);
   EXPECT_EQ(c.calibration.end_s, 2.5);

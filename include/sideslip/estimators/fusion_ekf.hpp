@@ -15,9 +15,12 @@
 // Measurements: y1 = vx,t = vx + v (R1 = σv²), y2 = ay,m = h(x) + v_tire (R2 below).
 // Each step, "current estimator" form as the paper's EKF (eqs 21-24):
 //   1. A sample with a non-finite field: hold x̄, M, flag fault, return the last estimate.
+//   1b. Measured sensor noise (difference_noise_estimator.hpp): σ̂² of r_m, ax,m, ay,m from second
+//      differences; Q = diag(σr², σa², σa²) + their excess over the model's white variance (σr², σa²,
+//      σ0²), e = (σ̂² − σ_ref²) clamp((σ̂²/σ_ref² − 1)/(κ − 1), 0, 1); ay's excess also enters R2.
 //   2. vx,t < min_speed_mps: β̂ = 0, v̄x = vx,t, the rest and M held (gated, low_speed).
 //   3. Speed update, scalar: S1 = H1 M H1ᵀ + R1, K1 = M H1ᵀ / S1, x += K1 ν1, Joseph-form P.
-//   4. Tire update, scalar: ρ = max axle utilisation at x; R2,nom = σ0² + (σsat ρ²)²;
+//   4. Tire update, scalar: ρ = max axle utilisation at x; R2,nom = σ0² + (σsat ρ²)² + e_ay;
 //      S2,nom = H2 P H2ᵀ + R2,nom; λ ← (1 − T/τ) λ + (T/τ) ν2² / S2,nom;  R2 = R2,nom · max(1, λ/λ_th);
 //      S2 = H2 P H2ᵀ + R2 (checked positive and finite, else gated), K2 = P H2ᵀ / S2, Joseph-form P;
 //      µ̂, k̂ clamped to [min_friction, max_friction], [min_cornering_scale, max_cornering_scale].
@@ -39,6 +42,7 @@
 #include <string_view>
 
 #include "sideslip/estimators/consistency_monitor.hpp"
+#include "sideslip/estimators/difference_noise_estimator.hpp"
 #include "sideslip/estimators/estimator.hpp"
 #include "sideslip/estimators/estimator_settings.hpp"
 #include "sideslip/estimators/fusion_model.hpp"
@@ -51,6 +55,11 @@ namespace sideslip {
 double tire_model_variance_mps2(const FusionSettings& settings, double utilisation);
 // N = round(consistency_window_s / T), kept in [10, ConsistencyMonitor::kMaxWindowSteps].
 std::size_t monitor_window_steps(const FusionSettings& settings, double period_s);
+// (σ̂² − σ_ref²) · clamp((σ̂²/σ_ref² − 1)/(κ − 1), 0, 1): the measured variance beyond the model's, all
+// of it beyond κ σ_ref², little of it where σ̂² scatters around σ_ref² (fusion_ekf.cpp, step 1b).
+double measured_excess_variance(double reference, double measured, double threshold);
+// T / input_noise_window_s, at most 1: the weight of one sample in the measured sensor noise.
+double noise_weight(const FusionSettings& settings, double period_s);
 
 class FusionEkf final : public Estimator {
  public:
@@ -65,18 +74,29 @@ class FusionEkf final : public Estimator {
   const fusion::State& state() const { return posterior_state_; }
   const fusion::Covariance& covariance() const { return posterior_covariance_; }
   double innovation_ratio() const { return innovation_ratio_; }
+  // The input noise this step, diag Q (step 1b), and ay,m's measured excess variance, part of R2.
+  const Eigen::Vector3d& input_noise() const { return input_noise_; }
+  double ay_excess_noise() const { return ay_excess_noise_; }
 
  private:
+  double measured_excess(double reference, double measured) const {
+    return measured_excess_variance(reference, measured, fusion_.input_noise_threshold);
+  }
   EstimatorSettings settings_;
   FusionSettings fusion_;
   fusion::FusionModel model_;
-  Eigen::Matrix3d input_noise_;                                           // Q = diag(σr², σa², σa²)
-  fusion::State prior_state_ = fusion::State::Zero();                     // x̄_k
+  Eigen::Vector3d nominal_input_noise_;                // diag of Q from the settings: σr², σa², σa²
+  Eigen::Vector3d input_noise_;                        // diag of Q this step (measured_input_noise)
+  double ay_excess_noise_ = 0.0;                       // measured ay,m variance beyond the model's, (m/s²)²
+  fusion::State prior_state_ = fusion::State::Zero();  // x̄_k
   fusion::Covariance prior_covariance_ = fusion::Covariance::Zero();      // M_k
   fusion::State posterior_state_ = fusion::State::Zero();                 // x̂_k
   fusion::Covariance posterior_covariance_ = fusion::Covariance::Zero();  // P_k
   double innovation_ratio_ = 1.0;                                         // λ
   ConsistencyMonitor monitor_;
+  DifferenceNoiseEstimator yaw_rate_noise_;                             // σ̂r² of r_m
+  DifferenceNoiseEstimator ax_noise_;                                   // σ̂ax² of ax,m
+  DifferenceNoiseEstimator ay_noise_;                                   // σ̂ay² of ay,m
   fusion::Covariance initial_covariance_ = fusion::Covariance::Zero();  // P0, the reset's covariance
   fusion::State max_variance_ = fusion::State::Zero();                  // health bound of diag(P)
   Estimate last_{};
