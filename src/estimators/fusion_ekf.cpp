@@ -298,16 +298,14 @@ Estimate FusionEkf::step(const Measurement& m) {
     return out;
   }
   if (fusion_.consistency_monitor && (diverged || !covariance_healthy(p, max_variance_))) {
-    // The windowed NIS left its χ² bound or P is unhealthy: the filter has diverged. Restart from the
-    // prior (b, s, g_y = 0, k = 1, µ = µ0 or the utilised friction) around the dynamic solution for vy
-    // from this measurement; the window refills before the next test.
+    // The windowed NIS left its χ² bound or P is unhealthy: the filter has diverged. vy, the fast state
+    // that went wrong, restarts at the dynamic solution from this measurement; the slow parameters
+    // (b, s, µ, k, g_y) keep what they learned, their covariance back to the prior's so that they
+    // re-learn quickly; the window refills before the next test. (Restarting them at the prior too, as
+    // before, left the error of the wrong-vehicle test at 1.95° against 1.29° without the monitor; keeping
+    // them gives 1.15°, and 33 instead of 31 of 40 lowest in configs/beyond.json.)
     const double vx = x(fusion::kVx);
-    x = State::Zero();
-    x(fusion::kVx) = vx;
     x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, vx);
-    x(fusion::kFriction) = std::clamp(std::max(fusion_.initial_friction, utilised_friction(m)),
-                                      fusion_.min_friction, fusion_.max_friction);
-    x(fusion::kCorneringScale) = 1.0;
     p = initial_covariance_;
     p(fusion::kVx, fusion::kVx) = fusion_.speed_noise_mps * fusion_.speed_noise_mps;
     monitor_.clear();

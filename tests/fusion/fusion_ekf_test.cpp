@@ -560,11 +560,11 @@ TEST(FusionEkf, InvalidSettingsNameTheKey) {
 
 // No silent divergence: a wrong vehicle file (the truth's tires have half the stiffness the filter is
 // told, and less grip) and an unmodelled bank (g_y = 1 m/s² in the truth, the filter's g_y state off).
-// The consistency monitor sees the windowed NIS leave its χ² bound and restarts the filter
-// (reset_steps > 0), the estimate stays finite and bounded. Measured, not asserted as a win: here the
-// restarts do not lower the error (last 3 s: 2.21 deg with the monitor, 1.24 without) because the
-// model stays wrong after each restart; on the REVS laps (README) they do (1.44 → 0.47 deg).
-TEST(FusionEkf, ConsistencyMonitorDetectsAWrongVehicleAndAnUnmodelledBank) {
+// The consistency monitor sees the windowed NIS leave its χ² bound and restarts v̂y at the dynamic
+// solution, keeping what the slow states learned (reset_steps > 0); the estimate stays finite and bounded,
+// and it recovers: the error over the last 3 s is lower with the monitor than without (measured 1.15
+// against 1.29 deg; restarting the slow states at the prior too gave 1.95).
+TEST(FusionEkf, ConsistencyMonitorDetectsAndRecoversFromAWrongVehicleAndAnUnmodelledBank) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;
   test::GeneratorOptions o;
@@ -608,6 +608,7 @@ TEST(FusionEkf, ConsistencyMonitorDetectsAWrongVehicleAndAnUnmodelledBank) {
   EXPECT_LT(resets_on, data.size() / 50);  // one per refilled window at most, not a reset every step
   EXPECT_EQ(resets_off, 0u);
   EXPECT_LT(on, 5.0);  // bounded: the filter did not run away
+  EXPECT_LT(on, off);  // and it recovered: lower error with the resets than without
 }
 
 }  // namespace

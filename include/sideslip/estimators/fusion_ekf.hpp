@@ -30,8 +30,8 @@
 //      at small slip, lose every information on vy (∂h/∂vy = 0) and let vy drift (seen on the REVS laps).
 //   4b. Consistency monitor (consistency_monitor.hpp): ε = ν2²/S2,nom into a window of N steps; when
 //      Σε > χ²_p(N) or P is not healthy (finite, symmetric, bounded, 2×2 minors ≥ 0) the filter has
-//      diverged: x̂ restarts at the prior with v̂y = the dynamic solution (fusion_model.hpp), P = P0, the
-//      record says `reset` (counted as reset_steps).
+//      diverged: v̂y restarts at the dynamic solution (fusion_model.hpp), the slow states keep their
+//      values, P = P0, the record says `reset` (counted as reset_steps).
 //   5. Emit β̂ = atan(v̂y / v̂x).
 //   6. x̄' = f(x̂, u) + C ν2 / S2;
 //      M' = F P Fᵀ + Γ1 Q Γ1ᵀ + diag(0, 0, σb² T, σs² T, σµ² T, σk² T, σg² T) − (F K2 Cᵀ + C K2ᵀ Fᵀ + C Cᵀ /
