@@ -14,14 +14,17 @@ struct FusionSettings {
   double yaw_rate_noise_rad_s = 0.2 * std::numbers::pi / 180.0;  // σr, paper sensor noise
   double accel_noise_mps2 = 0.06;                                // σa, paper sensor noise
   double speed_noise_mps = 0.1;                                  // σv, R of the speed [A, as the EKF]
-  // The sensors' noise as measured: each input's variance estimated online from its second differences
-  // (difference_noise_estimator.hpp) over `input_noise_window_s`; Q uses max(nominal, measured), and the
-  // tire pseudo-measurement's R the accelerometer's excess too. On the REVS laps' calibration part the
-  // measured ay noise is about 0.9 m/s² (0.06 in the paper's sensor model) and the filter with the
-  // nominal σa resets every 2 s; on the simulator with paper noise the estimate is 0.066-0.078.
+  // The sensors' noise as measured: each input's white variance estimated online from its second
+  // differences (difference_noise_estimator.hpp) over `input_noise_window_s`; its excess over the
+  // model's (σr², σa², σ0² for ay) goes into Q, and ay's into the tire R too (fusion_ekf.cpp, step 1b).
+  // On the REVS calibration part the measured ay noise is about 0.9 m/s² (the paper's sensor model 0.06)
+  // and the filter with the nominal Q reset every 2 s; on the simulator with paper noise the estimate is
+  // 0.066-0.078 and the simulator tables move by at most 0.003°. Window and threshold chosen on the REVS
+  // calibration part (mean/max 0.265/1.34° at 2 s, 2; 1 s 0.285/1.52, 5 s 0.299/1.70; κ 1.5 or 4
+  // 0.270/1.34), the simulator sweeps unchanged by either; the REVS evaluation part chose nothing.
   bool measured_input_noise = true;
-  double input_noise_window_s = 2.0;  // τ of the average
-  double input_noise_threshold = 2.0;  // κ: the excess counts fully beyond σ̂² = κ σ_ref² (fusion_ekf.cpp)
+  double input_noise_window_s = 2.0;   // τ of the average (REVS calibration part)
+  double input_noise_threshold = 2.0;  // κ: the excess counts fully beyond σ̂² = κ σ_ref² (same)
 
   // Tire-model pseudo-measurement ay,m = (1 + s) Fy(x)/m + b + v_tire (see fusion_model.hpp).
   // σ_tire(ρ)² = σ0² + (σsat ρ²)², ρ = axle force utilisation |Fy|/(µ Fz) of the brush model.
