@@ -67,8 +67,8 @@ struct FusionSettings {
   double road_gravity_random_walk_mps2_sqrt_s = 0.0;  // σ of ġ_y noise, per √s
 
   // Consistency monitor (consistency_monitor.hpp): Σ ν2²/S2,nom of the tire pseudo-measurement over
-  // `consistency_window_s` against χ²_p(N), and the covariance's health; a failed test resets the filter
-  // to its prior around the dynamic solution for vy (counted as reset_steps).
+  // `consistency_window_s` against χ²_p(N), and the covariance's health; a failed test restarts v̂y at
+  // the dynamic solution, keeps the slow states and resets P to its prior (counted as reset_steps).
   bool consistency_monitor = true;
   double consistency_window_s = 2.0;        // N = window / T steps (tuned)
   double consistency_probability = 0.9999;  // p of the bound: a false alarm per ~10⁴ windows if consistent
