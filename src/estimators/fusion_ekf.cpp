@@ -13,8 +13,9 @@
 namespace sideslip {
 namespace {
 
+double square(double x) { return x * x; }
+
 using fusion::Covariance;
-using fusion::MeasurementRow;
 using fusion::State;
 
 using detail::require_non_negative;
@@ -64,6 +65,11 @@ const FusionSettings& checked(const FusionSettings& f) {
   require_non_negative(f.road_gravity_random_walk_mps2_sqrt_s,
                        "estimators.fusion.road_gravity_random_walk_mps2_sqrt_s");
   require_positive(f.consistency_window_s, "estimators.fusion.consistency_window_s");
+  require_positive(f.input_noise_window_s, "estimators.fusion.input_noise_window_s");
+  if (!(f.input_noise_threshold > 1.0)) {
+    throw InputError(fmt::format("key 'estimators.fusion.input_noise_threshold': must be > 1, got {}",
+                                 f.input_noise_threshold));
+  }
   if (!(f.consistency_probability > 0.5 && f.consistency_probability < 1.0)) {
     throw InputError(
         fmt::format("key 'estimators.fusion.consistency_probability': must be in (0.5, 1), got {}",
@@ -75,25 +81,46 @@ const FusionSettings& checked(const FusionSettings& f) {
 }
 
 // One scalar measurement update in Joseph form, P = (I − K H) P (I − K H)ᵀ + K R Kᵀ, which keeps P
-// symmetric positive semi-definite whatever the rounding. Returns false (no update) when S is not a
-// positive finite number.
+// symmetric positive semi-definite whatever the rounding. Expanded, with ph = P Hᵀ and S = H ph + R,
+//   P = P − K phᵀ − ph Kᵀ + S K Kᵀ
+// exactly for any gain K (no K = ph/S assumed), in n² operations instead of two n³ products, and
+// symmetric by construction. Returns false (no update) when S is not a positive finite number.
 struct ScalarUpdate {
   bool valid = false;
   double innovation_variance = 0.0;
   State gain = State::Zero();
 };
-ScalarUpdate scalar_update(State& x, Covariance& p, const MeasurementRow& h, double innovation,
+ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph, double innovation,
                            double variance) {
   ScalarUpdate out;
-  const State ph = p * h.transpose();              // P Hᵀ
-  out.innovation_variance = h.dot(ph) + variance;  // S = H P Hᵀ + R
+  out.innovation_variance = h_ph + variance;  // S = H P Hᵀ + R
   if (!(out.innovation_variance > 0.0) || !std::isfinite(out.innovation_variance)) return out;
   out.gain = ph / out.innovation_variance;  // K
   x += out.gain * innovation;
-  const Covariance i_kh = Covariance::Identity() - out.gain * h;
-  p = i_kh * p * i_kh.transpose() + variance * out.gain * out.gain.transpose();
-  p = 0.5 * (p + p.transpose()).eval();
+  const State s_gain = out.innovation_variance * out.gain;  // S K
+  for (int j = 0; j < fusion::kStateSize; ++j) {
+    for (int i = j; i < fusion::kStateSize; ++i) {
+      const double value = p(i, j) - out.gain(i) * ph(j) - ph(i) * out.gain(j) + s_gain(i) * out.gain(j);
+      p(i, j) = value;
+      p(j, i) = value;
+    }
+  }
   out.valid = true;
+  return out;
+}
+
+// F P Fᵀ for the fusion model's F, whose rows below kVy are those of the identity (random walks):
+// F = I + E with E nonzero in its first two rows only, so F P Fᵀ = P + E P + P Eᵀ + E P Eᵀ, and only
+// the first two rows and columns change. 4n² operations instead of two n³ products.
+Covariance propagate_covariance(const Covariance& f, const Covariance& p) {
+  constexpr int kMoving = 2;  // rows of F that are not the identity's: vx, vy
+  Eigen::Matrix<double, kMoving, fusion::kStateSize> e = f.topRows<kMoving>();
+  e.leftCols<kMoving>() -= Eigen::Matrix<double, kMoving, kMoving>::Identity();
+  const Eigen::Matrix<double, kMoving, fusion::kStateSize> ep = e * p;  // E P
+  Covariance out = p;
+  out.topRows<kMoving>() += ep;
+  out.leftCols<kMoving>() += ep.transpose();
+  out.topLeftCorner<kMoving, kMoving>() += ep * e.transpose();
   return out;
 }
 
@@ -110,6 +137,17 @@ std::size_t monitor_window_steps(const FusionSettings& settings, double period_s
       std::clamp(steps, 10.0, static_cast<double>(ConsistencyMonitor::kMaxWindowSteps)));
 }
 
+// The excess of a measured white variance over the model's, (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
+// with q = σ̂²/σ_ref² (fusion_ekf.cpp, step 1b).
+double measured_excess_variance(double reference, double measured, double threshold) {
+  const double ratio = measured / reference;
+  return std::max(0.0, measured - reference) * std::clamp((ratio - 1.0) / (threshold - 1.0), 0.0, 1.0);
+}
+
+double noise_weight(const FusionSettings& settings, double period_s) {
+  return std::min(1.0, period_s / settings.input_noise_window_s);
+}
+
 double tire_model_variance_mps2(const FusionSettings& settings, double utilisation) {
   const double saturation_std = settings.saturation_noise_mps2 * utilisation * utilisation;
   return settings.tire_model_noise_mps2 * settings.tire_model_noise_mps2 + saturation_std * saturation_std;
@@ -120,11 +158,14 @@ FusionEkf::FusionEkf(const VehicleParams& vehicle, const EstimatorSettings& sett
     : settings_(settings),
       fusion_(checked(fusion)),
       model_(vehicle),
-      monitor_(monitor_window_steps(fusion, settings.period_s), fusion.consistency_probability) {
+      monitor_(monitor_window_steps(fusion, settings.period_s), fusion.consistency_probability),
+      yaw_rate_noise_(square(fusion.yaw_rate_noise_rad_s), noise_weight(fusion, settings.period_s)),
+      ax_noise_(square(fusion.accel_noise_mps2), noise_weight(fusion, settings.period_s)),
+      ay_noise_(square(fusion.tire_model_noise_mps2), noise_weight(fusion, settings.period_s)) {
   detail::validate_common(vehicle, settings);
-  const double ar = fusion.yaw_rate_noise_rad_s;
-  const double aa = fusion.accel_noise_mps2;
-  input_noise_ = Eigen::Vector3d(ar * ar, aa * aa, aa * aa).asDiagonal();
+  nominal_input_noise_ = Eigen::Vector3d(square(fusion.yaw_rate_noise_rad_s), square(fusion.accel_noise_mps2),
+                                         square(fusion.accel_noise_mps2));
+  input_noise_ = nominal_input_noise_;
 }
 
 void FusionEkf::reset(const Measurement& first) {
@@ -155,6 +196,11 @@ void FusionEkf::reset(const Measurement& first) {
   max_variance_(fusion::kVy) = std::max(max_variance_(fusion::kVy), 100.0);
   monitor_.clear();
   innovation_ratio_ = 1.0;
+  yaw_rate_noise_.reset();
+  ax_noise_.reset();
+  ay_noise_.reset();
+  input_noise_ = nominal_input_noise_;
+  ay_excess_noise_ = 0.0;
   last_ = Estimate{};
   last_.vx_mps = prior_state_(fusion::kVx);
 }
@@ -163,6 +209,26 @@ Estimate FusionEkf::step(const Measurement& m) {
   // 1. Invalid input: hold everything.
   if (!detail::valid_sample(m)) {
     return detail::held_after_fault(last_);
+  }
+  // 1b. The sensors' noise as measured (difference_noise_estimator.hpp). Each signal's white variance
+  // σ̂² against the one the model expects, σ_ref²: σr², σa², and for ay,m the linear-range tire-model
+  // variance σ0² (v_tire contains n_ay; the saturation part (σsat ρ²)² stands for the brush law's
+  // systematic error near the limit, slow on a real car, not in second differences; on the REVS
+  // calibration part σ0² as the reference gave 0.255 / 1.31°, R2,nom(ρ) averaged alike 0.395 / 3.18°).
+  // With q = σ̂²/σ_ref², the excess
+  //   (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
+  // is noise the settings do not know of, added to Q (and for ay to R2): all of it beyond q = κ,
+  // continuous, and only (q − 1)² σ_ref²/(κ − 1) where σ̂² scatters around σ_ref² on consistent data
+  // (about ±20 %; a plain max(0, σ̂² − σ_ref²) would inflate Q there).
+  if (fusion_.measured_input_noise) {
+    input_noise_(fusion::kYawRateNoise) =
+        nominal_input_noise_(fusion::kYawRateNoise) +
+        measured_excess(nominal_input_noise_(fusion::kYawRateNoise), yaw_rate_noise_.add(m.yaw_rate_rad_s));
+    input_noise_(fusion::kAxNoise) =
+        nominal_input_noise_(fusion::kAxNoise) +
+        measured_excess(nominal_input_noise_(fusion::kAxNoise), ax_noise_.add(m.ax_mps2));
+    ay_excess_noise_ = measured_excess(square(fusion_.tire_model_noise_mps2), ay_noise_.add(m.ay_mps2));
+    input_noise_(fusion::kAyNoise) = nominal_input_noise_(fusion::kAyNoise) + ay_excess_noise_;
   }
   Estimate out;
   // 2. Low speed: slip angles and β = vy/vx are meaningless.
@@ -183,11 +249,10 @@ Estimate FusionEkf::step(const Measurement& m) {
   Covariance p = prior_covariance_;
 
   // 3. Speed update: y1 = vx,t, H1 = [1 0 0 0], R1 = σv² (paper eqs 15-17, 22-24).
-  MeasurementRow h_speed = MeasurementRow::Zero();
-  h_speed(fusion::kVx) = 1.0;
   const double speed_innovation = m.speed_mps - x(fusion::kVx);
-  const ScalarUpdate speed =
-      scalar_update(x, p, h_speed, speed_innovation, fusion_.speed_noise_mps * fusion_.speed_noise_mps);
+  const State p_h_speed = p.col(fusion::kVx);  // P H1ᵀ with H1 = e_vx
+  const ScalarUpdate speed = scalar_update(x, p, p_h_speed, p_h_speed(fusion::kVx), speed_innovation,
+                                           fusion_.speed_noise_mps * fusion_.speed_noise_mps);
 
   // 4. Tire-model pseudo-measurement: y2 = ay,m, h(x), H2 from fusion_model.hpp.
   bool tire_valid = false;
@@ -196,10 +261,14 @@ Estimate FusionEkf::step(const Measurement& m) {
   double tire_innovation = 0.0;
   if (x(fusion::kVx) >= settings_.min_speed_mps) {
     const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
-    const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation);  // R2,nom
-    tire_innovation = m.ay_mps2 - lateral.ay_mps2;                                           // ν2
+    // R2,nom, plus the accelerometer noise beyond the nominal σa (n_ay is part of v_tire).
+    // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
+    const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
+    tire_innovation = m.ay_mps2 - lateral.ay_mps2;  // ν2
     double variance = nominal_variance;
-    const double nominal_s = lateral.jacobian.dot(p * lateral.jacobian.transpose()) + nominal_variance;
+    const State p_h_tire = p * lateral.jacobian.transpose();  // P H2ᵀ
+    const double h_p_h_tire = lateral.jacobian.dot(p_h_tire);
+    const double nominal_s = h_p_h_tire + nominal_variance;
     if (fusion_.consistency_monitor && nominal_s > 0.0 && std::isfinite(nominal_s)) {
       diverged = monitor_.add(tire_innovation * tire_innovation / nominal_s);
     }
@@ -210,7 +279,7 @@ Estimate FusionEkf::step(const Measurement& m) {
       }
       variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
     }
-    tire = scalar_update(x, p, lateral.jacobian, tire_innovation, variance);
+    tire = scalar_update(x, p, p_h_tire, h_p_h_tire, tire_innovation, variance);
     tire_valid = tire.valid;
     // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).
     // The tires delivered the measured acceleration, so their peak is at least that: µ ≥ |a_m|/g.
@@ -229,16 +298,14 @@ Estimate FusionEkf::step(const Measurement& m) {
     return out;
   }
   if (fusion_.consistency_monitor && (diverged || !covariance_healthy(p, max_variance_))) {
-    // The windowed NIS left its χ² bound or P is unhealthy: the filter has diverged. Restart from the
-    // prior (b, s, g_y = 0, k = 1, µ = µ0 or the utilised friction) around the dynamic solution for vy
-    // from this measurement; the window refills before the next test.
+    // The windowed NIS left its χ² bound or P is unhealthy: the filter has diverged. vy, the fast state
+    // that went wrong, restarts at the dynamic solution from this measurement; the slow parameters
+    // (b, s, µ, k, g_y) keep what they learned, their covariance back to the prior's so that they
+    // re-learn quickly; the window refills before the next test. (Restarting them at the prior too, as
+    // before, left the error of the wrong-vehicle test at 1.95° against 1.29° without the monitor; keeping
+    // them gives 1.15°, and 33 instead of 31 of 40 lowest in configs/beyond.json.)
     const double vx = x(fusion::kVx);
-    x = State::Zero();
-    x(fusion::kVx) = vx;
     x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, vx);
-    x(fusion::kFriction) = std::clamp(std::max(fusion_.initial_friction, utilised_friction(m)),
-                                      fusion_.min_friction, fusion_.max_friction);
-    x(fusion::kCorneringScale) = 1.0;
     p = initial_covariance_;
     p(fusion::kVx, fusion::kVx) = fusion_.speed_noise_mps * fusion_.speed_noise_mps;
     monitor_.clear();
@@ -263,15 +330,20 @@ Estimate FusionEkf::step(const Measurement& m) {
   const Covariance f = model_.transition_jacobian(x, m, settings_.period_s);  // F
   const fusion::NoiseInput g = model_.noise_input(x, settings_.period_s);     // Γ1
   prior_state_ = model_.predict(x, m, settings_.period_s);
-  prior_covariance_ = f * p * f.transpose() + g * input_noise_ * g.transpose();
+  prior_covariance_ = propagate_covariance(f, p);
+  // Γ1 Q Γ1ᵀ: Γ1 is nonzero in the vx, vy rows only (fusion_model.cpp), Q diagonal.
+  const Eigen::Matrix<double, 2, fusion::kInputNoiseSize> g_moving = g.topRows<2>();
+  prior_covariance_.topLeftCorner<2, 2>() += g_moving * input_noise_.asDiagonal() * g_moving.transpose();
   if (tire_valid) {
     // n_ay is in both w_k and v_tire,k: C = E[Γ1 w v_tire] = Γ1(:, n_ay) σa². Conditioning x_{k+1} on
     // ν2 with that cross-covariance adds C S2⁻¹ ν2 to the mean and −(F K2 Cᵀ + C K2ᵀ Fᵀ + C S2⁻¹ Cᵀ) to M.
-    const fusion::State c = g.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise, fusion::kAyNoise);
+    // C is nonzero in the vx, vy rows only (those of Γ1), so the three terms touch those rows/columns.
+    const Eigen::Vector2d c = g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise);
     const fusion::State fk = f * tire.gain;
-    prior_state_ += c * (tire_innovation / tire.innovation_variance);
-    prior_covariance_ -=
-        fk * c.transpose() + c * fk.transpose() + c * c.transpose() / tire.innovation_variance;
+    prior_state_.head<2>() += c * (tire_innovation / tire.innovation_variance);
+    prior_covariance_.leftCols<2>() -= fk * c.transpose();
+    prior_covariance_.topRows<2>() -= c * fk.transpose();
+    prior_covariance_.topLeftCorner<2, 2>() -= c * c.transpose() / tire.innovation_variance;
   }
   prior_covariance_(fusion::kAyBias, fusion::kAyBias) +=
       fusion_.bias_random_walk_mps2_sqrt_s * fusion_.bias_random_walk_mps2_sqrt_s * settings_.period_s;

@@ -13,6 +13,17 @@ struct FusionSettings {
   double yaw_rate_noise_rad_s = 0.2 * std::numbers::pi / 180.0;  // σr, paper sensor noise
   double accel_noise_mps2 = 0.06;                                // σa, paper sensor noise
   double speed_noise_mps = 0.1;                                  // σv, R of the speed [A, as the EKF]
+  // The sensors' noise as measured: each input's white variance estimated online from its second
+  // differences (difference_noise_estimator.hpp) over `input_noise_window_s`; its excess over the
+  // model's (σr², σa², σ0² for ay) goes into Q, and ay's into the tire R too (fusion_ekf.cpp, step 1b).
+  // On the REVS calibration part the measured ay noise is about 0.9 m/s² (the paper's sensor model 0.06)
+  // and the filter with the nominal Q reset every 2 s; on the simulator with paper noise the estimate is
+  // 0.066-0.078 and the simulator tables move by at most 0.003°. Window and threshold chosen on the REVS
+  // calibration part (mean/max 0.265/1.34° at 2 s, 2; 1 s 0.285/1.52, 5 s 0.299/1.70; κ 1.5 or 4
+  // 0.270/1.34), the simulator sweeps unchanged by either; the REVS evaluation part chose nothing.
+  bool measured_input_noise = true;
+  double input_noise_window_s = 2.0;   // τ of the average (REVS calibration part)
+  double input_noise_threshold = 2.0;  // κ: the excess counts fully beyond σ̂² = κ σ_ref² (same)
 
   // Tire-model pseudo-measurement ay,m = (1 + s) Fy(x)/m + b + v_tire (see fusion_model.hpp).
   // σ_tire(ρ)² = σ0² + (σsat ρ²)², ρ = axle force utilisation |Fy|/(µ Fz) of the brush model.
@@ -55,8 +66,8 @@ struct FusionSettings {
   double road_gravity_random_walk_mps2_sqrt_s = 0.0;  // σ of ġ_y noise, per √s
 
   // Consistency monitor (consistency_monitor.hpp): Σ ν2²/S2,nom of the tire pseudo-measurement over
-  // `consistency_window_s` against χ²_p(N), and the covariance's health; a failed test resets the filter
-  // to its prior around the dynamic solution for vy (counted as reset_steps).
+  // `consistency_window_s` against χ²_p(N), and the covariance's health; a failed test restarts v̂y at
+  // the dynamic solution, keeps the slow states and resets P to its prior (counted as reset_steps).
   bool consistency_monitor = true;
   double consistency_window_s = 2.0;        // N = window / T steps (tuned)
   double consistency_probability = 0.9999;  // p of the bound: a false alarm per ~10⁴ windows if consistent
