@@ -90,12 +90,15 @@ struct ScalarUpdate {
   double innovation_variance = 0.0;
   State gain = State::Zero();
 };
+// `held` (≥ 0): a state whose gain is set to 0, not updated by this measurement (the others' gains stay
+// optimal; its covariance with them follows from the Joseph form).
 ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph, double innovation,
-                           double variance) {
+                           double variance, int held = -1) {
   ScalarUpdate out;
   out.innovation_variance = h_ph + variance;  // S = H P Hᵀ + R
   if (!(out.innovation_variance > 0.0) || !std::isfinite(out.innovation_variance)) return out;
   out.gain = ph / out.innovation_variance;  // K
+  if (held >= 0) out.gain(held) = 0.0;
   x += out.gain * innovation;
   const State s_gain = out.innovation_variance * out.gain;  // S K
   for (int j = 0; j < fusion::kStateSize; ++j) {
@@ -279,7 +282,17 @@ Estimate FusionEkf::step(const Measurement& m) {
       }
       variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
     }
-    tire = scalar_update(x, p, p_h_tire, h_p_h_tire, tire_innovation, variance);
+    // k learns only where the tire force it scales is signal: ∂h/∂k is computed from the measured δ and
+    // r, so on a straight it is their noise alone, uncorrelated with ay,m, and regressing ay,m on it pulls
+    // k towards 0 (errors-in-variables attenuation, var(g)/(var(g) + var(n)); Söderström, "Errors-in-
+    // variables methods in system identification", Automatica 43(6), 2007). Below |∂h/∂k| = σ0, the
+    // linear-range model error, k's gain is 0 (a consider state for this update; the Joseph form holds
+    // for any gain). Seen on configs/mismatch.json: k̂ fell from 1 to 0.71 on the 5 s straight before
+    // the first steer of the µ = 1.0 slalom at 50 km/h (truth k = 1.18).
+    const bool cornering_scale_excited =
+        std::abs(lateral.jacobian(fusion::kCorneringScale)) >= fusion_.tire_model_noise_mps2;
+    tire = scalar_update(x, p, p_h_tire, h_p_h_tire, tire_innovation, variance,
+                         cornering_scale_excited ? -1 : fusion::kCorneringScale);
     tire_valid = tire.valid;
     // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).
     // The tires delivered the measured acceleration, so their peak is at least that: µ ≥ |a_m|/g.
@@ -303,7 +316,7 @@ Estimate FusionEkf::step(const Measurement& m) {
     // (b, s, µ, k, g_y) keep what they learned, their covariance back to the prior's so that they
     // re-learn quickly; the window refills before the next test. (Restarting them at the prior too, as
     // before, left the error of the wrong-vehicle test at 1.95° against 1.29° without the monitor; keeping
-    // them gives 1.15°, and 33 instead of 31 of 40 lowest in configs/beyond.json.)
+    // them gave 1.15°, and 33 instead of 31 of 40 lowest in configs/beyond.json; 1.20° and 38 of 40 now.)
     const double vx = x(fusion::kVx);
     x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, vx);
     p = initial_covariance_;

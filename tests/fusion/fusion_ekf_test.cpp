@@ -611,5 +611,36 @@ TEST(FusionEkf, ConsistencyMonitorDetectsAndRecoversFromAWrongVehicleAndAnUnmode
   EXPECT_LT(on, off);  // and it recovered: lower error with the resets than without
 }
 
+// k̂ regresses ay,m on ∂h/∂k, computed from the measured δ and r. On a straight their noise alone makes
+// ∂h/∂k nonzero, uncorrelated with ay,m, and an ungated update drives k̂ towards 0 (errors-in-variables
+// attenuation; k̂ fell from 1 to 0.7 in 5 s on the simulator). Below |∂h/∂k| = σ0 k's gain is 0, so on a
+// straight with the paper's steering noise (0.1°) k̂ stays at its prior, while steady cornering on tires
+// 18 % stiffer than the vehicle file (µ = 1 with the stiffness ∝ µ) still teaches it the truth.
+TEST(FusionEkf, CorneringScaleIsLearnedFromCorneringNotFromSteeringNoiseOnAStraight) {
+  const VehicleParams v = test::big_suv();
+  FusionSettings fs;
+  auto run = [&](double yaw_rate_rad_s) {
+    test::GeneratorOptions o;
+    o.duration_s = 20.0;
+    o.random_walks = false;
+    o.truth_stiffness_scale = 1.18;
+    o.initial << 14.0, 0.0, 0.0, 0.0, 0.85, 1.18, 0.0;
+    const auto data = test::generate(v, fs, {[=](double) { return yaw_rate_rad_s; }}, o);
+    Rng steer_noise(7);
+    FusionEkf ekf(v, base_settings(), fs);
+    ekf.reset(test::first_measurement(14.0));
+    for (const auto& s : data) {
+      Measurement m = s.measurement;
+      m.steer_rad += units::deg_to_rad(0.1) * steer_noise.normal();
+      ekf.step(m);
+    }
+    std::printf("yaw rate %.2f rad/s: k %.3f\n", yaw_rate_rad_s, ekf.state()(fusion::kCorneringScale));
+    return ekf.state()(fusion::kCorneringScale);
+  };
+  // Without the gate k̂ ends at 0.65 here; the few noise peaks above σ0 still move it by about 0.01.
+  EXPECT_NEAR(run(0.0), 1.0, 0.05);    // nothing to learn from: the prior, within a third of its σ 0.15
+  EXPECT_NEAR(run(0.15), 1.18, 0.04);  // ay ≈ 2.1 m/s²: learned
+}
+
 }  // namespace
 }  // namespace sideslip

@@ -23,6 +23,10 @@
 //   4. Tire update, scalar: ρ = max axle utilisation at x; R2,nom = σ0² + (σsat ρ²)² + e_ay;
 //      S2,nom = H2 P H2ᵀ + R2,nom; λ ← (1 − T/τ) λ + (T/τ) ν2² / S2,nom;  R2 = R2,nom · max(1, λ/λ_th);
 //      S2 = H2 P H2ᵀ + R2 (checked positive and finite, else gated), K2 = P H2ᵀ / S2, Joseph-form P;
+//      K2(k) = 0 where |∂h/∂k| < σ0: ∂h/∂k is computed from the measured δ and r, and where the tire
+//      force it scales is below the linear-range model error it is their noise, uncorrelated with ay,m;
+//      regressing on it biases k̂ towards 0 (errors-in-variables attenuation, Söderström, Automatica
+//      43(6), 2007). The Joseph form holds for any gain.
 //      µ̂, k̂ clamped to [min_friction, max_friction], [min_cornering_scale, max_cornering_scale].
 //      µ̂ ≥ |a_m|/g: the tires delivered the measured acceleration, so their peak is at least that
 //      (the friction a tire uses bounds its peak from below; Rajamani, "Vehicle Dynamics and Control",

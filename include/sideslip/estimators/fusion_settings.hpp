@@ -47,7 +47,10 @@ struct FusionSettings {
   // Cornering-stiffness scale k (C_eff = k C of the vehicle file): prior N(1, σk0²), constant per run by
   // default, kept in [min, max]. σk0 = 0.15 chosen over 0.3 on configs/mismatch.json and beyond.json
   // (0.3: 41 of 55 mismatch cases at or below the best paper estimator against 48, and the low-µ slalom
-  // 0.068 deg against 0.056); a random walk of 0.01/√s changed nothing measurable.
+  // 0.068 deg against 0.056); a random walk of 0.01/√s changed nothing measurable. k learns only where
+  // |∂h/∂k| ≥ tire_model_noise_mps2 (fusion_ekf.hpp, step 4; no setting of its own): ungated, the steering
+  // and yaw-rate noise on straights pulled k̂ to 0.7-0.8 before the first steer (configs/mismatch.json,
+  // µ = 1.0 cases, truth k = 1.18).
   double initial_cornering_scale_std = 0.15;
   double cornering_scale_random_walk_sqrt_s = 0.0;  // σ of k̇ noise, per √s (0: a constant per run)
   double min_cornering_scale = 0.4;
