@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "sideslip/config/physical_range.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/units.hpp"
@@ -16,12 +17,8 @@ namespace {
 // level (config/vehicle_json.cpp: a 50 kg microcar to a 100 t road train), far wider than any real
 // car, so that they reject only typos and overflows (1e300, 1e-300) before they reach the model as
 // an infinite load or a division by almost zero. configs/vehicles/README.md lists them.
-struct Range {
-  std::string_view path;  // below "simulation."
-  double min, max;
-  std::string_view unit;
-};
-constexpr Range kRanges[] = {
+constexpr PhysicalRange kRanges[] = {
+    // paths below "simulation."
     // A microcar's body about its own CG (≈ 50 kg × (1 m² + 1 m²)/12 ≈ 8) to a loaded road train.
     {"roll_inertia_kgm2", 1.0, 2.0e6, "kg m2"},
     {"pitch_inertia_kgm2", 1.0, 5.0e6, "kg m2"},
@@ -72,24 +69,12 @@ constexpr Range kRanges[] = {
     {"resistance.rolling_resistance_coefficient", 0.0, 0.5, ""},
 };
 
-[[noreturn]] void fail_range(JsonObjectReader& r, std::string_view key, double v, double min, double max,
-                             std::string_view unit) {
-  r.fail(key, fmt::format("{} is outside the physical range of a road vehicle, {} to {}{}{}", v, min, max,
-                          unit.empty() ? "" : " ", unit));
-}
-
-const Range& range_of(JsonObjectReader& r, std::string_view key) {
-  const std::string path = r.key_path(key);
-  for (const Range& range : kRanges) {
-    if ("simulation." + std::string(range.path) == path) return range;
-  }
-  r.fail(key, "no physical range defined");  // a key added without its range
-}
-
 double checked(JsonObjectReader& r, std::string_view key, double v) {
-  const Range& range = range_of(r, key);
-  if (!(v >= range.min && v <= range.max)) fail_range(r, key, v, range.min, range.max, range.unit);
-  return v;
+  const std::string path = r.key_path(key);
+  constexpr std::string_view kSection = "simulation.";
+  const std::string_view below =
+      std::string_view(path).starts_with(kSection) ? std::string_view(path).substr(kSection.size()) : path;
+  return within_physical_range(r, key, below, v, kRanges);
 }
 
 double in_range(JsonObjectReader& r, std::string_view key) { return checked(r, key, r.number(key)); }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "sideslip/config/physical_range.hpp"
 #include "sideslip/formats/json_reader.hpp"
 
 namespace sideslip {
@@ -10,12 +11,7 @@ namespace {
 // Physically possible values for a road vehicle, from a 50 kg microcar or quad to a 100 t road
 // train (README "Vehicle", configs/vehicles/README.md). Far wider than any real car, so that they
 // reject only typos and overflows (18446744073709551615 kg), never an unusual vehicle.
-struct Range {
-  std::string_view key;
-  double min, max;
-  std::string_view unit;
-};
-constexpr Range kRanges[] = {
+constexpr PhysicalRange kRanges[] = {
     {"mass_kg", 50.0, 100000.0, "kg"},
     {"yaw_inertia_kgm2", 5.0, 5.0e6, "kg m2"},
     {"cg_to_front_axle_m", 0.05, 15.0, "m"},
@@ -29,16 +25,7 @@ constexpr Range kRanges[] = {
 };
 
 double in_range(JsonObjectReader& r, std::string_view key) {
-  const double v = r.number(key);
-  for (const Range& range : kRanges) {
-    if (range.key != key) continue;
-    if (!(v >= range.min && v <= range.max)) {
-      r.fail(key, fmt::format("{} is outside the physical range of a road vehicle, {} to {}{}{}", v,
-                              range.min, range.max, range.unit.empty() ? "" : " ", range.unit));
-    }
-    return v;
-  }
-  r.fail(key, "no physical range defined");  // a key added without its range
+  return within_physical_range(r, key, key, r.number(key), kRanges);
 }
 
 }  // namespace

@@ -1,0 +1,23 @@
+#include "sideslip/config/physical_range.hpp"
+
+#include <fmt/format.h>
+
+namespace sideslip {
+
+void fail_physical_range(JsonObjectReader& r, std::string_view key, double v, double min, double max,
+                         std::string_view unit) {
+  r.fail(key, fmt::format("{} is outside the physical range of a road vehicle, {} to {}{}{}", v, min, max,
+                          unit.empty() ? "" : " ", unit));
+}
+
+double within_physical_range(JsonObjectReader& r, std::string_view key, std::string_view path, double v,
+                             std::span<const PhysicalRange> table) {
+  for (const PhysicalRange& range : table) {
+    if (range.path != path) continue;
+    if (!(v >= range.min && v <= range.max)) fail_physical_range(r, key, v, range.min, range.max, range.unit);
+    return v;
+  }
+  r.fail(key, "no physical range defined");  // a key added without its range
+}
+
+}  // namespace sideslip
