@@ -2,10 +2,10 @@
 // results on stdout, error reporting with stderr closed or full, a sweep's files as one set, temporaries
 // left between link and rename, sweep names that escape out/, work bounds, no scored steps, unstable
 // F&W gains, seeds beyond 64 bits. Entries of the first kind follow bad_input_catalogue_test.cpp: exit 2,
-// one located message, nothing on stdout, nothing written.
+// one located message, nothing on stdout, nothing written (the entry form and its regex search:
+// bad_input_check.hpp).
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <regex.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bad_input_check.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/reports/sweep_manifest.hpp"
 #include "support/cli_runner.hpp"
@@ -24,28 +25,6 @@ namespace {
 const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
 const std::string kGoodCsv = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 const std::string kDlc = kSourceDir + "/data/maneuvers/dlc_high_mu.csv";
-
-struct BadOutput {
-  std::string name;
-  std::function<std::vector<std::string>(const ScratchDir&)> make;
-  std::string location;
-};
-
-std::string file(const ScratchDir& dir, const std::string& name, const std::string& content) {
-  write_file(dir / name, content);
-  return (dir / name).string();
-}
-
-bool contains_regex(const std::string& text, const std::string& pattern) {
-  regex_t re;
-  if (::regcomp(&re, pattern.c_str(), REG_EXTENDED | REG_NOSUB) != 0) {
-    ADD_FAILURE() << "bad pattern " << pattern;
-    return false;
-  }
-  const bool found = ::regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
-  ::regfree(&re);
-  return found;
-}
 
 std::vector<std::string> run_with_config(const std::string& config) {
   return {"run", kGoodCsv, "--vehicle", kVehicle, "--config", config};
@@ -65,8 +44,8 @@ std::string simulated_sweep_json(const std::string& simulate_extra) {
          simulate_extra + "}}]}";
 }
 
-const std::vector<BadOutput>& catalogue() {
-  static const std::vector<BadOutput> cases = {
+const std::vector<BadInput>& catalogue() {
+  static const std::vector<BadInput> cases = {
       // --- class 1: output targets ---
       {"TraceOntoTheInput",
        [](const ScratchDir& d) {
@@ -286,12 +265,10 @@ const std::vector<BadOutput>& catalogue() {
   return cases;
 }
 
-void PrintTo(const BadOutput& c, std::ostream* os) { *os << c.name; }
-
-class OutputAndWorkCatalogue : public ::testing::TestWithParam<BadOutput> {};
+class OutputAndWorkCatalogue : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(OutputAndWorkCatalogue, ExitsTwoWithOneLocatedMessageAndNoOutput) {
-  const BadOutput& c = GetParam();
+  const BadInput& c = GetParam();
   const ScratchDir dir("out_" + c.name);
   const std::vector<std::string> args = c.make(dir);
   // What the scratch dir holds before the run, with each file's bytes: nothing may change.
