@@ -19,23 +19,11 @@ double percentile_in_place(std::span<double> values, double q) {
   return below + (rank - static_cast<double>(lo)) * (above - below);
 }
 
-Metrics metrics_without_reference(std::string estimator, std::size_t steps, std::size_t fallback_steps,
-                                  std::size_t gated_steps, std::size_t fault_steps,
-                                  std::size_t low_speed_steps) {
-  Metrics m;
-  m.estimator = std::move(estimator);
-  m.fallback_steps = fallback_steps;
-  m.gated_steps = gated_steps;
-  m.fault_steps = fault_steps;
-  m.low_speed_steps = low_speed_steps;
-  m.steps = steps;
-  m.has_reference = false;
-  return m;
-}
+namespace {
 
-Metrics metrics_from_errors(std::string estimator, std::span<double> errors_rad, std::size_t fallback_steps,
-                            std::size_t gated_steps, std::size_t fault_steps, std::size_t low_speed_steps,
-                            std::size_t reset_steps) {
+// The step counts, the same with a reference or without.
+Metrics counted(std::string estimator, std::size_t steps, std::size_t fallback_steps, std::size_t gated_steps,
+                std::size_t fault_steps, std::size_t low_speed_steps, std::size_t reset_steps) {
   Metrics m;
   m.estimator = std::move(estimator);
   m.fallback_steps = fallback_steps;
@@ -43,7 +31,26 @@ Metrics metrics_from_errors(std::string estimator, std::span<double> errors_rad,
   m.fault_steps = fault_steps;
   m.low_speed_steps = low_speed_steps;
   m.reset_steps = reset_steps;
-  m.steps = errors_rad.size();
+  m.steps = steps;
+  return m;
+}
+
+}  // namespace
+
+Metrics metrics_without_reference(std::string estimator, std::size_t steps, std::size_t fallback_steps,
+                                  std::size_t gated_steps, std::size_t fault_steps,
+                                  std::size_t low_speed_steps, std::size_t reset_steps) {
+  Metrics m = counted(std::move(estimator), steps, fallback_steps, gated_steps, fault_steps, low_speed_steps,
+                      reset_steps);
+  m.has_reference = false;
+  return m;
+}
+
+Metrics metrics_from_errors(std::string estimator, std::span<double> errors_rad, std::size_t fallback_steps,
+                            std::size_t gated_steps, std::size_t fault_steps, std::size_t low_speed_steps,
+                            std::size_t reset_steps) {
+  Metrics m = counted(std::move(estimator), errors_rad.size(), fallback_steps, gated_steps, fault_steps,
+                      low_speed_steps, reset_steps);
   if (errors_rad.empty()) return m;
   double sum = 0.0, sum_abs = 0.0, sum_sq = 0.0, max_abs = 0.0;
   for (double& e : errors_rad) {

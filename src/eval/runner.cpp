@@ -73,7 +73,7 @@ RunResult run_lockstep(const Trace& truth, std::span<const Measurement> measurem
     Tally& t = tallies[i];
     if (!scoring) {
       result.metrics.push_back(metrics_without_reference(std::string(estimators[i]->id()), t.steps,
-                                                         t.fallback, t.gated, t.fault, t.low_speed));
+                                                         t.fallback, t.gated, t.fault, t.low_speed, t.reset));
       continue;
     }
     result.metrics.push_back(metrics_from_errors(std::string(estimators[i]->id()), t.errors_rad, t.fallback,

@@ -34,6 +34,7 @@ class RecordingEstimator : public Estimator {
     e.fallback_active = seen.size() % 2 == 0;
     e.gated = seen.size() % 3 == 0;
     e.fault = seen.size() % 5 == 0;
+    e.reset = seen.size() % 7 == 0;
     return e;
   }
   int resets = 0;
@@ -118,6 +119,29 @@ TEST(Runner, LengthMismatchIsRejected) {
   std::vector<Estimator*> estimators = {&a};
   EXPECT_THROW(run_lockstep(f.truth, std::span(f.measurements).first(9), estimators, {}),
                std::invalid_argument);
+}
+
+TEST(Runner, AnUnscoredRunCountsEveryFlagAsTheScoredRunDoes) {
+  // The step counts do not depend on the reference: an estimate-only run (no beta, no vy) reports the
+  // same fallback, gated, fault, low-speed and reset counts as the scored run of the same stream.
+  const Fixture scored(100);
+  Fixture unscored(100);
+  unscored.truth.beta_rad.clear();
+  unscored.truth.vy_mps.clear();
+  ASSERT_FALSE(unscored.truth.has_reference());
+  RecordingEstimator a("a"), b("a");
+  std::vector<Estimator*> with = {&a}, without = {&b};
+  const Metrics s = run_lockstep(scored.truth, scored.measurements, with, {}).metrics.at(0);
+  const Metrics u = run_lockstep(unscored.truth, unscored.measurements, without, {}).metrics.at(0);
+  EXPECT_TRUE(s.has_reference);
+  EXPECT_FALSE(u.has_reference);
+  EXPECT_EQ(u.steps, s.steps);
+  EXPECT_EQ(u.fallback_steps, s.fallback_steps);
+  EXPECT_EQ(u.gated_steps, s.gated_steps);
+  EXPECT_EQ(u.fault_steps, s.fault_steps);
+  EXPECT_EQ(u.low_speed_steps, s.low_speed_steps);
+  EXPECT_EQ(u.reset_steps, s.reset_steps);
+  EXPECT_EQ(s.reset_steps, 14u);  // every 7th of 100 steps
 }
 
 TEST(Runner, TraceRecorderWritesOneRowPerStep) {

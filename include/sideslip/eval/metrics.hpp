@@ -35,7 +35,7 @@ double percentile_in_place(std::span<double> values, double q);
 // The step counts of a run without a reference (estimate-only): no error statistics.
 Metrics metrics_without_reference(std::string estimator, std::size_t steps, std::size_t fallback_steps,
                                   std::size_t gated_steps, std::size_t fault_steps,
-                                  std::size_t low_speed_steps);
+                                  std::size_t low_speed_steps, std::size_t reset_steps);
 
 // Statistics from the scored errors (radians, β̂ − β) and the step counts; `errors_rad` is reordered.
 Metrics metrics_from_errors(std::string estimator, std::span<double> errors_rad, std::size_t fallback_steps,
