@@ -25,19 +25,14 @@ namespace sideslip {
 namespace {
 
 using test::error_of;
-
-VehicleParams suv() {
-  VehicleParams v;
-  v.steering_ratio = 17.5;
-  v.wheel_radius_m = 0.38;
-  return v;
-}
+using test::reader_vehicle;
 
 const std::string kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
 
 Trace trace_of(const std::string& text, const InputLimits& limits = {},
                std::vector<TimeGap>* gaps = nullptr) {
-  return trace_from_table(parse_maneuver_csv(text, "m.csv"), carsim_column_map(), suv(), limits, gaps);
+  return trace_from_table(parse_maneuver_csv(text, "m.csv"), carsim_column_map(), reader_vehicle(), limits,
+                          gaps);
 }
 
 // Every spelling's factor follows from the definitions of the units (SI inside).
@@ -111,10 +106,10 @@ TEST(UnitsRow, ContradictingAChosenMapUnitIsAnError) {
   map[Signal::kVx].unit = "m/s";
   const std::string text =
       kHeader + "s, kph, km/h, deg/s, g, g, deg, deg\n0,0,0,0,0,0,0,0\n0.04,0,0,0,0,0,0,0\n";
-  EXPECT_EQ(error_of([&] { trace_from_table(parse_maneuver_csv(text, "m.csv"), map, suv()); }),
+  EXPECT_EQ(error_of([&] { trace_from_table(parse_maneuver_csv(text, "m.csv"), map, reader_vehicle()); }),
             "m.csv:2:4: column 'Vx': the units row says 'kph' but the column map says 'm/s'");
   map[Signal::kVx].unit = "km/h";  // the default spelled by the config: the file's kph agrees
-  EXPECT_EQ(trace_from_table(parse_maneuver_csv(text, "m.csv"), map, suv()).size(), 2u);
+  EXPECT_EQ(trace_from_table(parse_maneuver_csv(text, "m.csv"), map, reader_vehicle()).size(), 2u);
 }
 
 std::string uniform_rows(int n, double step_s, int hole_after = -1, double hole_s = 0.0) {
@@ -168,10 +163,10 @@ TEST(Cells, OnlyMappedColumnsMustBeNumbers) {
   EXPECT_EQ(table.names.size(), 9u);
   EXPECT_EQ(table.cell_errors[7], "m.csv:2:23: not a number: 'anna' (column 'Driver')");
   EXPECT_EQ(table.cell_errors[8].substr(0, 48), "m.csv:2:29: number out of range of a double (bey");
-  EXPECT_EQ(trace_from_table(table, carsim_column_map(), suv()).size(), 2u);
+  EXPECT_EQ(trace_from_table(table, carsim_column_map(), reader_vehicle()).size(), 2u);
   ColumnMap map = carsim_column_map();
   map[Signal::kSteerFrontRight].column = "Driver";
-  EXPECT_EQ(error_of([&] { trace_from_table(table, map, suv()); }),
+  EXPECT_EQ(error_of([&] { trace_from_table(table, map, reader_vehicle()); }),
             "m.csv:2:23: not a number: 'anna' (column 'Driver')");
 }
 

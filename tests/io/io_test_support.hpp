@@ -7,8 +7,18 @@
 
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/vehicle.hpp"
 
 namespace sideslip::test {
+
+// The vehicle a reader needs: the steering ratio (steering-wheel angle to road wheels) and the wheel
+// radius (wheel speeds in rpm), the Big SUV's; the rest stays default.
+inline VehicleParams reader_vehicle() {
+  VehicleParams v;
+  v.steering_ratio = 17.5;
+  v.wheel_radius_m = 0.38;
+  return v;
+}
 
 // The message of the InputError `f` throws; fails the test when it throws nothing (`input` says what
 // was read, for that failure's message).

@@ -13,22 +13,16 @@
 namespace sideslip {
 namespace {
 
-VehicleParams suv() {
-  VehicleParams v;
-  v.steering_ratio = 17.5;
-  v.wheel_radius_m = 0.38;
-  return v;
-}
-
 const char* kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
 
 using test::error_of;
+using test::reader_vehicle;
 
 TEST(ManeuverCsv, ConvertsCarSimUnitsToSiOnce) {
   const std::string text = std::string(kHeader) +
                            "0, 36, 3.6, 57.29577951308232, 1, 0.5, 2, 4\n"
                            "0.025, 72, 0, 0, 0, -1, 0, 0\n";
-  const Trace t = trace_from_table(parse_maneuver_csv(text, "m.csv"), carsim_column_map(), suv());
+  const Trace t = trace_from_table(parse_maneuver_csv(text, "m.csv"), carsim_column_map(), reader_vehicle());
   ASSERT_EQ(t.size(), 2u);
   EXPECT_DOUBLE_EQ(t.vx_mps[0], 10.0);
   EXPECT_DOUBLE_EQ(t.vx_mps[1], 20.0);
@@ -52,7 +46,7 @@ TEST(ManeuverCsv, NamesAreCaseInsensitiveSpacesOptionalAndUnitsRowSkipped) {
   EXPECT_EQ(table.units.size(), 8u);
   EXPECT_EQ(table.rows(), 2u);
   EXPECT_EQ(table.line_of_row[0], 4u);
-  const Trace t = trace_from_table(table, carsim_column_map(), suv());
+  const Trace t = trace_from_table(table, carsim_column_map(), reader_vehicle());
   // Without road-wheel angles δ = Steer_SW / steering ratio.
   EXPECT_NEAR(t.steer_rad[0], units::deg_to_rad(1.0), 1e-15);
   EXPECT_NEAR(t.steer_rad[1], units::deg_to_rad(2.0), 1e-15);
@@ -60,14 +54,14 @@ TEST(ManeuverCsv, NamesAreCaseInsensitiveSpacesOptionalAndUnitsRowSkipped) {
 
 TEST(ManeuverCsv, VyFollowsFromBetaWhenAbsent) {
   const std::string text = "Time,Vx,Beta,AVz,Ax,Ay,Steer_SW\n0,36,45,0,0,0,0\n0.1,36,0,0,0,0,0\n";
-  const Trace t = trace_from_table(parse_maneuver_csv(text, "m.csv"), carsim_column_map(), suv());
+  const Trace t = trace_from_table(parse_maneuver_csv(text, "m.csv"), carsim_column_map(), reader_vehicle());
   EXPECT_NEAR(t.vy_mps[0], 10.0, 1e-12);  // vx tan 45°
 }
 
 TEST(ManeuverCsv, ReadsTheShippedCarSimFiles) {
   for (const char* name : {"bicycle_sine_0p025.csv", "bicycle_sine_0p01.csv"}) {
     const Trace t = read_maneuver_file(std::string(SIDESLIP_SOURCE_DIR) + "/tests/data/" + name,
-                                       carsim_column_map(), suv());
+                                       carsim_column_map(), reader_vehicle());
     ASSERT_GT(t.size(), 300u) << name;
     EXPECT_NEAR(t.vx_mps[0], 80.0 / 3.6, 1e-6);
     // Beta column and atan2(Vy, Vx) agree (the file is consistent), and wheel ω r_w equals vx.
@@ -92,7 +86,7 @@ TEST(ManeuverCsvErrors, HeaderOnly) {
 
 // A bad cell is an error once its column is used (every column here is mapped).
 void read_mapped(const std::string& text, const std::string& source) {
-  trace_from_table(parse_maneuver_csv(text, source), carsim_column_map(), suv());
+  trace_from_table(parse_maneuver_csv(text, source), carsim_column_map(), reader_vehicle());
 }
 
 TEST(ManeuverCsvErrors, NonNumericCellNamesLineColumnAndName) {
@@ -127,27 +121,31 @@ TEST(ManeuverCsvErrors, NanAndInfinity) {
 TEST(ManeuverCsvErrors, TimeNotStrictlyIncreasing) {
   const std::string text = std::string(kHeader) + "0, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, 0, 0, 0, 0, 0, 0\n\n" +
                            "0.04, 36, 0, 0, 0, 0, 0, 0\n";
-  EXPECT_EQ(
-      error_of([&] { trace_from_table(parse_maneuver_csv(text, "t.csv"), carsim_column_map(), suv()); }),
-      "t.csv:5: time not strictly increasing in column 'Time': 0.04 after 0.04");
+  EXPECT_EQ(error_of([&] {
+              trace_from_table(parse_maneuver_csv(text, "t.csv"), carsim_column_map(), reader_vehicle());
+            }),
+            "t.csv:5: time not strictly increasing in column 'Time': 0.04 after 0.04");
 }
 
 TEST(ManeuverCsvErrors, MissingRequiredColumn) {
   const std::string text = "Time, Vx, Vy, Ax, Ay, Steer_SW\n0, 36, 0, 0, 0, 0\n";
   EXPECT_EQ(
-      error_of([&] { trace_from_table(parse_maneuver_csv(text, "c.csv"), carsim_column_map(), suv()); }),
+      error_of([&] {
+        trace_from_table(parse_maneuver_csv(text, "c.csv"), carsim_column_map(), reader_vehicle());
+      }),
       "c.csv: missing required column 'AVz' (the file has: 'Vx', 'Vy', 'Ax', 'Ay', 'Time', 'Steer_SW'); a "
       "log with "
       "other column names is read through a run config's \"columns\" map (README \"Other logs: the column "
       "map\")");
   const std::string no_steer = "Time, Vx, Vy, AVz, Ax, Ay\n0, 36, 0, 0, 0, 0\n";
   EXPECT_NE(error_of([&] {
-              trace_from_table(parse_maneuver_csv(no_steer, "c.csv"), carsim_column_map(), suv());
+              trace_from_table(parse_maneuver_csv(no_steer, "c.csv"), carsim_column_map(), reader_vehicle());
             }).find("c.csv: missing required column: 'Steer_L1'/'Steer_R1'"),
             std::string::npos);
   const std::string no_lateral = "Time, Vx, AVz, Ax, Ay, Steer_SW\n0, 36, 0, 0, 0, 0\n";
   EXPECT_NE(error_of([&] {
-              trace_from_table(parse_maneuver_csv(no_lateral, "c.csv"), carsim_column_map(), suv());
+              trace_from_table(parse_maneuver_csv(no_lateral, "c.csv"), carsim_column_map(),
+                               reader_vehicle());
             }).find("'Vy' or 'Beta'"),
             std::string::npos);
 }
@@ -164,10 +162,12 @@ TEST(ManeuverCsvErrors, DuplicateOrEmptyColumnName) {
 TEST(ManeuverCsvErrors, UnitsRowContradictingTheMap) {
   const std::string text =
       "Time, Vx, Vy, AVz, Ax, Ay, Steer_SW\ns, m/s, km/h, deg/s, g, g, deg\n0, 36, 0, 0, 0, 0, 0\n";
-  EXPECT_EQ(trace_from_table(parse_maneuver_csv(text, "u.csv"), carsim_column_map(), suv()).vx_mps[0], 36.0);
+  EXPECT_EQ(
+      trace_from_table(parse_maneuver_csv(text, "u.csv"), carsim_column_map(), reader_vehicle()).vx_mps[0],
+      36.0);
   ColumnMap map = carsim_column_map();
   map[Signal::kVx].unit = "mph";
-  EXPECT_EQ(error_of([&] { trace_from_table(parse_maneuver_csv(text, "u.csv"), map, suv()); }),
+  EXPECT_EQ(error_of([&] { trace_from_table(parse_maneuver_csv(text, "u.csv"), map, reader_vehicle()); }),
             "u.csv:2:4: column 'Vx': the units row says 'm/s' but the column map says 'mph'");
 }
 
@@ -198,7 +198,7 @@ TEST(ColumnMap, ReadsOtherLogsThroughTheConfig) {
   const std::string text =
       "t_s,Speed,Slip,Gyro_Z,AccX,AccY,SWA,WS_FL,WS_FR,WS_RL,WS_RR\n"
       "0,10,0.1,0.2,0.3,0.4,1.75,36,36,36,36\n0.5,10,0,0,0,0,0,72,72,72,72\n";
-  const Trace t = trace_from_table(parse_maneuver_csv(text, "vbox.csv"), map, suv());
+  const Trace t = trace_from_table(parse_maneuver_csv(text, "vbox.csv"), map, reader_vehicle());
   EXPECT_DOUBLE_EQ(t.vx_mps[0], 10.0);
   EXPECT_DOUBLE_EQ(t.beta_rad[0], 0.1);
   EXPECT_NEAR(t.vy_mps[0], 10.0 * std::tan(0.1), 1e-12);

@@ -23,13 +23,7 @@ namespace sideslip {
 namespace {
 
 using test::error_of;
-
-VehicleParams suv() {
-  VehicleParams v;
-  v.steering_ratio = 17.5;
-  v.wheel_radius_m = 0.38;
-  return v;
-}
+using test::reader_vehicle;
 
 // A small VBOX log as VBOX Tools writes it: CR-LF, Latin-1 degree signs, standard channels first.
 std::string small_vbo(const std::string& data_rows) {
@@ -122,9 +116,10 @@ TEST(VboReader, CsvTwinGivesTheSameTraceBitForBit) {
       read_maneuver_table(std::string(SIDESLIP_SOURCE_DIR) + "/tests/data/bicycle_sine_0p025.csv");
   for (const double start_of_day_s : {39197.85, 86395.0}) {  // 10:53:17.85, and across midnight
     const testing::VboTwin twin = testing::vbo_twin_of(source, start_of_day_s);
-    const Trace from_vbo = trace_from_table(parse_vbo(twin.vbo, "t.vbo"), carsim_column_map(), suv());
+    const Trace from_vbo =
+        trace_from_table(parse_vbo(twin.vbo, "t.vbo"), carsim_column_map(), reader_vehicle());
     const Trace from_csv =
-        trace_from_table(parse_maneuver_csv(twin.csv, "t.csv"), carsim_column_map(), suv());
+        trace_from_table(parse_maneuver_csv(twin.csv, "t.csv"), carsim_column_map(), reader_vehicle());
     ASSERT_EQ(from_vbo.size(), source.rows());
     EXPECT_EQ(from_vbo.time_s, from_csv.time_s);
     EXPECT_EQ(from_vbo.vx_mps, from_csv.vx_mps);
@@ -164,11 +159,11 @@ TEST(VboReader, MapUnitMustAgreeWithTheChannelUnits) {
   map[Signal::kAx] = {"sats", "m/s2"};
   map[Signal::kAy] = {"sats", "m/s2"};
   map[Signal::kSteerFrontLeft] = {"sats", "deg"};
-  const std::string message = error_of([&] { trace_from_table(t, map, suv()); });
+  const std::string message = error_of([&] { trace_from_table(t, map, reader_vehicle()); });
   EXPECT_NE(message.find("column 'Slip_Angle'"), std::string::npos) << message;
   EXPECT_NE(message.find("the column map says 'rad'"), std::string::npos) << message;
   map[Signal::kBeta] = {"Slip_Angle", "deg"};
-  const Trace trace = trace_from_table(t, map, suv());
+  const Trace trace = trace_from_table(t, map, reader_vehicle());
   EXPECT_NEAR(trace.beta_rad[0], units::deg_to_rad(-0.5), 1e-15);
   EXPECT_NEAR(trace.yaw_rate_rad_s[0], units::deg_to_rad(1.090304), 1e-15);
   EXPECT_NEAR(trace.time_s[1] - trace.time_s[0], 0.05, 1e-9);
@@ -180,7 +175,7 @@ TEST(VboReader, MissingMappedChannelListsTheFileChannelsClosestFirst) {
   map[Signal::kVx] = {"velocity", "km/h"};
   map[Signal::kBeta] = {"Slip_Angle", "deg"};
   map[Signal::kYawRate] = {"YawRate", "deg/s"};
-  EXPECT_EQ(error_of([&] { trace_from_table(t, map, suv()); }),
+  EXPECT_EQ(error_of([&] { trace_from_table(t, map, reader_vehicle()); }),
             "c.vbo: missing required column 'YawRate' (the file has: 'Yaw_Rate', 'sats', 'lat', 'time', "
             "'long', 'velocity', 'Slip_Angle'); a log with other column names is read through a run config's "
             "\"columns\" map (README \"Other logs: the column map\")");
@@ -223,7 +218,7 @@ TEST(VboReader, BadInputNamesFileAndLine) {
   ColumnMap map = carsim_column_map();
   map[Signal::kTime] = {"time", "s"};
   EXPECT_EQ(error_of([&] {
-              trace_from_table(back, map, suv());
+              trace_from_table(back, map, reader_vehicle());
             }).rfind("b.vbo:32: time not strictly increasing in column 'time'", 0),
             0u);
 }
@@ -267,14 +262,16 @@ TEST(EstimateOnly, AMapWithoutBetaAndVyGivesATraceWithoutReference) {
   ColumnMap map = carsim_column_map();
   map[Signal::kVy].column = "";
   map[Signal::kBeta].column = "";
-  const Trace t = trace_from_table(parse_maneuver_csv(text, "p.csv"), map, suv());
+  const Trace t = trace_from_table(parse_maneuver_csv(text, "p.csv"), map, reader_vehicle());
   EXPECT_FALSE(t.has_reference());
   EXPECT_TRUE(t.vy_mps.empty());
   EXPECT_EQ(t.vx_mps.size(), 2u);
   EXPECT_EQ(t.steer_rad.size(), 2u);
   // A reference the map names but the file lacks stays an error.
   EXPECT_EQ(
-      error_of([&] { trace_from_table(parse_maneuver_csv(text, "p.csv"), carsim_column_map(), suv()); }),
+      error_of([&] {
+        trace_from_table(parse_maneuver_csv(text, "p.csv"), carsim_column_map(), reader_vehicle());
+      }),
       "p.csv: missing required column: 'Vy' or 'Beta' (lateral velocity or sideslip) (the file has: "
       "'Vx', 'Ay', 'AVz', 'Ax', 'Time', 'Steer_SW'); a log with other column names is read through a run "
       "config's \"columns\" map (README \"Other logs: the column map\")");
