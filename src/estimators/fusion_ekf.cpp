@@ -15,6 +15,11 @@ namespace {
 
 double square(double x) { return x * x; }
 
+// The states the model moves: vx and vy (fusion_model.hpp). The rows of F below them are the identity's
+// (random walks) and those of Γ1 are zero, so the prediction touches only their rows and columns.
+constexpr int kMoving = 2;
+static_assert(fusion::kVx == 0 && fusion::kVy == 1, "vx, vy lead the state");
+
 using fusion::Covariance;
 using fusion::State;
 
@@ -116,7 +121,6 @@ ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph
 // F = I + E with E nonzero in its first two rows only, so F P Fᵀ = P + E P + P Eᵀ + E P Eᵀ, and only
 // the first two rows and columns change. 4n² operations instead of two n³ products.
 Covariance propagate_covariance(const Covariance& f, const Covariance& p) {
-  constexpr int kMoving = 2;  // rows of F that are not the identity's: vx, vy
   Eigen::Matrix<double, kMoving, fusion::kStateSize> e = f.topRows<kMoving>();
   e.leftCols<kMoving>() -= Eigen::Matrix<double, kMoving, kMoving>::Identity();
   const Eigen::Matrix<double, kMoving, fusion::kStateSize> ep = e * p;  // E P
@@ -264,7 +268,6 @@ Estimate FusionEkf::step(const Measurement& m) {
   double tire_innovation = 0.0;
   if (x(fusion::kVx) >= settings_.min_speed_mps) {
     const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
-    // R2,nom, plus the accelerometer noise beyond the nominal σa (n_ay is part of v_tire).
     // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
     const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
     tire_innovation = m.ay_mps2 - lateral.ay_mps2;  // ν2
@@ -345,18 +348,20 @@ Estimate FusionEkf::step(const Measurement& m) {
   prior_state_ = model_.predict(x, m, settings_.period_s);
   prior_covariance_ = propagate_covariance(f, p);
   // Γ1 Q Γ1ᵀ: Γ1 is nonzero in the vx, vy rows only (fusion_model.cpp), Q diagonal.
-  const Eigen::Matrix<double, 2, fusion::kInputNoiseSize> g_moving = g.topRows<2>();
-  prior_covariance_.topLeftCorner<2, 2>() += g_moving * input_noise_.asDiagonal() * g_moving.transpose();
+  const Eigen::Matrix<double, kMoving, fusion::kInputNoiseSize> g_moving = g.topRows<kMoving>();
+  prior_covariance_.topLeftCorner<kMoving, kMoving>() +=
+      g_moving * input_noise_.asDiagonal() * g_moving.transpose();
   if (tire_valid) {
     // n_ay is in both w_k and v_tire,k: C = E[Γ1 w v_tire] = Γ1(:, n_ay) σa². Conditioning x_{k+1} on
     // ν2 with that cross-covariance adds C S2⁻¹ ν2 to the mean and −(F K2 Cᵀ + C K2ᵀ Fᵀ + C S2⁻¹ Cᵀ) to M.
     // C is nonzero in the vx, vy rows only (those of Γ1), so the three terms touch those rows/columns.
-    const Eigen::Vector2d c = g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise);
+    const Eigen::Matrix<double, kMoving, 1> c =
+        g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise);
     const fusion::State fk = f * tire.gain;
-    prior_state_.head<2>() += c * (tire_innovation / tire.innovation_variance);
-    prior_covariance_.leftCols<2>() -= fk * c.transpose();
-    prior_covariance_.topRows<2>() -= c * fk.transpose();
-    prior_covariance_.topLeftCorner<2, 2>() -= c * c.transpose() / tire.innovation_variance;
+    prior_state_.head<kMoving>() += c * (tire_innovation / tire.innovation_variance);
+    prior_covariance_.leftCols<kMoving>() -= fk * c.transpose();
+    prior_covariance_.topRows<kMoving>() -= c * fk.transpose();
+    prior_covariance_.topLeftCorner<kMoving, kMoving>() -= c * c.transpose() / tire.innovation_variance;
   }
   prior_covariance_(fusion::kAyBias, fusion::kAyBias) +=
       fusion_.bias_random_walk_mps2_sqrt_s * fusion_.bias_random_walk_mps2_sqrt_s * settings_.period_s;
