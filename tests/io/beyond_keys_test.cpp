@@ -36,7 +36,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
                  "tire_model_noise_mps2": 0.4, "saturation_noise_mps2": 1.5, "initial_friction": 0.5,
                  "initial_friction_std": 0.2, "friction_random_walk_sqrt_s": 0.04, "min_friction": 0.2,
                  "max_friction": 1.4, "adaptive_tire_noise": false, "innovation_window_s": 0.5,
-                 "innovation_threshold": 3, "initial_bias_std_mps2": 0.4, "bias_random_walk_mps2_sqrt_s": 0.01,
+                 "innovation_threshold": 3, "initial_bias_std_mps2": 0.4, "bias_random_walk_mps2_sqrt_s": 0.015,
                  "initial_scale_std": 0.03, "scale_random_walk_sqrt_s": 0.001, "initial_vx_std_mps": 0.2,
                  "initial_vy_std_mps": 0.3, "initial_road_gravity_std_mps2": 0.1,
                  "road_gravity_random_walk_mps2_sqrt_s": 0.02, "initial_cornering_scale_std": 0.25,
@@ -58,6 +58,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
   EXPECT_EQ(c.estimators.fusion.max_friction, 1.4);
   EXPECT_FALSE(c.estimators.fusion.adaptive_tire_noise);
   EXPECT_EQ(c.estimators.fusion.initial_vy_std_mps, 0.3);
+  EXPECT_EQ(c.estimators.fusion.bias_random_walk_mps2_sqrt_s, 0.015);
   EXPECT_EQ(c.estimators.fusion.initial_road_gravity_std_mps2, 0.1);
   EXPECT_EQ(c.estimators.fusion.road_gravity_random_walk_mps2_sqrt_s, 0.02);
   EXPECT_EQ(c.estimators.fusion.initial_cornering_scale_std, 0.25);

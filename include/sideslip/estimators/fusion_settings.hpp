@@ -58,7 +58,13 @@ struct FusionSettings {
 
   // Lateral accelerometer bias b (offset, road bank) and scale s (roll gravity g sin φ ∝ ay).
   double initial_bias_std_mps2 = 0.5;          // P0 of b: covers bank to ~3° and sensor offsets
-  double bias_random_walk_mps2_sqrt_s = 0.02;  // σ of ḃ noise, per √s (bank changes over seconds; tuned)
+  // σ of ḃ noise, per √s. 0.01, chosen on the calibration sets: configs/beyond.json (the own simulator,
+  // exact vehicle) reaches its lowest average there (fusion 0.0576° mean; 0.0584 at the former 0.02, the
+  // same 0.0576 down to 0), the largest such value, so b still follows a slow offset; the REVS calibration
+  // part moves from 0.268 / 1.330° to 0.271 / 1.427°. Why it matters: a random walk lets b absorb any slow
+  // tire-model error, and the innovation of a wrong stiffness, ∝ ay, is slow in a slalom: at 0.02 b
+  // followed ay's sign (±0.03 m/s²) and took from k the error k should have learned.
+  double bias_random_walk_mps2_sqrt_s = 0.01;
   double initial_scale_std = 0.02;          // P0 of s (tuned; the Big SUV's g k_φ ≈ 0.08 is still found)
   double scale_random_walk_sqrt_s = 0.002;  // σ of ṡ noise, per √s (tuned)
   // In-plane gravity g_y (road bank g sin θ): a force the tires balance, so the accelerometer does not
