@@ -558,57 +558,64 @@ TEST(FusionEkf, InvalidSettingsNameTheKey) {
   EXPECT_THROW(FusionEkf(v, base_settings(), FusionSettings{}), InputError);
 }
 
-// No silent divergence: a wrong vehicle file (the truth's tires have half the stiffness the filter is
-// told, and less grip) and an unmodelled bank (g_y = 1 m/s² in the truth, the filter's g_y state off).
-// The consistency monitor sees the windowed NIS leave its χ² bound and restarts v̂y at the dynamic
-// solution, keeping what the slow states learned (reset_steps > 0); the estimate stays finite and bounded,
-// and it recovers: the error over the last 3 s is lower with the monitor than without (measured 1.15
-// against 1.29 deg; restarting the slow states at the prior too gave 1.95).
-TEST(FusionEkf, ConsistencyMonitorDetectsAndRecoversFromAWrongVehicleAndAnUnmodelledBank) {
+// No silent divergence, on data of the filter's own model: a wrong vehicle file (the truth's tires have
+// half the stiffness the filter is told, and less grip) and an unmodelled bank (g_y = 1 m/s² in the truth,
+// the filter's g_y state off). The consistency monitor sees the windowed NIS leave its χ² bound and
+// restarts v̂y at the dynamic solution, keeping what the slow states learned (reset_steps > 0), on every
+// seed; the estimate stays finite and bounded and the resets do not come every step. What this test does
+// not claim: that the resets lower the error here. The conflict cannot be resolved by any state (the
+// bank's force is in neither model), so the filter stays inconsistent, the monitor fires once per
+// refilled window, and each restart costs a transient: over seeds 1-5 the last-3-s error is 1.20-3.06°
+// with the monitor against 1.11-1.24° without (a former version of this test asserted on < off on seed 1
+// alone, where it held by 1 %). Recovery is shown on the simulator, where the restart meets a filter
+// that can become consistent again (consistency_recovery_test.cpp).
+TEST(FusionEkf, ConsistencyMonitorDetectsAWrongVehicleAndAnUnmodelledBankAndStaysBounded) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;
-  test::GeneratorOptions o;
-  o.duration_s = 20.0;
-  o.vx0_mps = 20.0;
-  o.truth_friction = 0.5;
-  o.truth_stiffness_scale = 0.5;
-  o.random_walks = false;
-  o.initial << 20.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0;  // g_y = 1 m/s²: a 6° bank
-  const auto data = test::generate(v, fs, slalom(0.3, 5.0), o);
-  auto run = [&](bool monitor, std::size_t& resets) {
-    FusionSettings f = fs;
-    f.consistency_monitor = monitor;
-    // The generator's tire-model error is white and grows with the utilisation (σsat ρ², up to 2 m/s²
-    // here); the measured sensor noise would take it for accelerometer noise and widen R2 until nothing
-    // is inconsistent (0 resets). This test is about the monitor, so the noise stays as told.
-    f.measured_input_noise = false;
-    FusionEkf ekf(v, base_settings(), f);
-    ekf.reset(test::first_measurement(20.0));
-    double sum = 0.0;
-    int n = 0;
-    resets = 0;
-    for (const auto& s : data) {
-      const Estimate e = ekf.step(s.measurement);
-      resets += e.reset ? 1 : 0;
-      if (s.measurement.time_s >= 17.0) {
-        sum += std::abs(e.beta_rad - std::atan(s.truth(kVy) / s.truth(kVx)));
-        ++n;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    test::GeneratorOptions o;
+    o.duration_s = 20.0;
+    o.vx0_mps = 20.0;
+    o.truth_friction = 0.5;
+    o.truth_stiffness_scale = 0.5;
+    o.random_walks = false;
+    o.seed = seed;
+    o.initial << 20.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0;  // g_y = 1 m/s²: a 6° bank
+    const auto data = test::generate(v, fs, slalom(0.3, 5.0), o);
+    auto run = [&](bool monitor, std::size_t& resets) {
+      FusionSettings f = fs;
+      f.consistency_monitor = monitor;
+      // The generator's tire-model error is white and grows with the utilisation (σsat ρ², up to 2 m/s²
+      // here); the measured sensor noise would take it for accelerometer noise and widen R2 until nothing
+      // is inconsistent (0 resets). This test is about the monitor, so the noise stays as told.
+      f.measured_input_noise = false;
+      FusionEkf ekf(v, base_settings(), f);
+      ekf.reset(test::first_measurement(20.0));
+      double sum = 0.0;
+      int n = 0;
+      resets = 0;
+      for (const auto& s : data) {
+        const Estimate e = ekf.step(s.measurement);
+        resets += e.reset ? 1 : 0;
+        if (s.measurement.time_s >= 17.0) {
+          sum += std::abs(e.beta_rad - std::atan(s.truth(kVy) / s.truth(kVx)));
+          ++n;
+        }
+        EXPECT_TRUE(std::isfinite(e.beta_rad));
       }
-      EXPECT_TRUE(std::isfinite(e.beta_rad));
-    }
-    return units::rad_to_deg(sum / n);
-  };
-  std::size_t resets_on = 0, resets_off = 0;
-  const double on = run(true, resets_on);
-  const double off = run(false, resets_off);
-  std::printf(
-      "wrong vehicle + bank: last-3-s mean |beta error| monitor on %.3f deg (%zu resets), off %.3f deg\n", on,
-      resets_on, off);
-  EXPECT_GT(resets_on, 0u);
-  EXPECT_LT(resets_on, data.size() / 50);  // one per refilled window at most, not a reset every step
-  EXPECT_EQ(resets_off, 0u);
-  EXPECT_LT(on, 5.0);  // bounded: the filter did not run away
-  EXPECT_LT(on, off);  // and it recovered: lower error with the resets than without
+      return units::rad_to_deg(sum / n);
+    };
+    std::size_t resets_on = 0, resets_off = 0;
+    const double on = run(true, resets_on);
+    const double off = run(false, resets_off);
+    std::printf("seed %llu, wrong vehicle + bank: last-3-s mean |beta error| monitor on %.3f deg (%zu resets), "
+                "off %.3f deg\n",
+                static_cast<unsigned long long>(seed), on, resets_on, off);
+    EXPECT_GT(resets_on, 0u) << "seed " << seed;
+    EXPECT_LT(resets_on, data.size() / 50);  // one per refilled window at most, not a reset every step
+    EXPECT_EQ(resets_off, 0u);
+    EXPECT_LT(on, 5.0) << "seed " << seed;  // bounded: the filter did not run away
+  }
 }
 
 // k̂ regresses ay,m on ∂h/∂k, computed from the measured δ and r. On a straight their noise alone makes

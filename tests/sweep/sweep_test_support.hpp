@@ -1,10 +1,11 @@
 #pragma once
 // Shared by the sweep tests: a temporary directory per test and the CLI through the shell (both from
-// support/cli_runner.hpp), library runs from the repository root.
+// support/cli_runner.hpp), library runs from the repository root (support/source_dir.hpp).
 #include <filesystem>
 #include <string>
 
 #include "support/cli_runner.hpp"
+#include "support/source_dir.hpp"
 
 namespace sweep_test {
 
@@ -20,18 +21,6 @@ class TempDirTest : public sideslip::testing::CliTest {
   TempDirTest() : CliTest("sweep", kSourceDir) {}
 };
 
-// Runs `body` with the repository root as the current directory (library tests of cwd-relative configs).
-template <typename Body>
-void in_source_dir(Body&& body) {
-  const fs::path previous = fs::current_path();
-  fs::current_path(kSourceDir);
-  try {
-    body();
-  } catch (...) {
-    fs::current_path(previous);
-    throw;
-  }
-  fs::current_path(previous);
-}
+using sideslip::testing::in_source_dir;
 
 }  // namespace sweep_test
