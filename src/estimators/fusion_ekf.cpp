@@ -317,9 +317,11 @@ Estimate FusionEkf::step(const Measurement& m) {
     // The windowed NIS left its χ² bound or P is unhealthy: the filter has diverged. vy, the fast state
     // that went wrong, restarts at the dynamic solution from this measurement; the slow parameters
     // (b, s, µ, k, g_y) keep what they learned, their covariance back to the prior's so that they
-    // re-learn quickly; the window refills before the next test. (Restarting them at the prior too, as
-    // before, left the error of the wrong-vehicle test at 1.95° against 1.29° without the monitor; keeping
-    // them gave 1.15°, and 33 instead of 31 of 40 lowest in configs/beyond.json; 1.20° and 38 of 40 now.)
+    // re-learn quickly; the window refills before the next test. (Restarting them at the prior too, the
+    // first design, gave 31 instead of 33 of 40 lowest in configs/beyond.json at the time. On the
+    // simulator's banked DLC told a wrong stiffness the restart brings the error back to that of a run told
+    // the right one: tests/fusion/consistency_recovery_test.cpp. Where no state can resolve the conflict it
+    // fires once per window and does not help: fusion_ekf_test.cpp.)
     const double vx = x(fusion::kVx);
     x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, vx);
     p = initial_covariance_;
