@@ -81,7 +81,13 @@ void run_simulate(const SimulateArgs& args) {
     }
     options.stiffness_friction_exponent = args.stiffness_friction_exponent;
   }
-  const sim::SimulationResult result = sim::run_simulation(vehicle, maneuver, surface, options);
+  const sim::SimulationResult result = [&] {
+    try {
+      return sim::run_simulation(vehicle, maneuver, surface, options);
+    } catch (const InputError& e) {  // the simulator does not know the file (an integration step the
+      throw InputError(fmt::format("{}: {}", vehicle_path, e.what()));  // vehicle's modes cannot take)
+    }
+  }();
   write_file_atomically(args.output, format_maneuver_csv(result.table), inputs);
 
   const sim::SimSummary& s = result.summary;

@@ -8,6 +8,7 @@
 
 #include "sideslip/error.hpp"
 #include "sideslip/sim/driver.hpp"
+#include "sideslip/sim/integration_stability.hpp"
 #include "sideslip/sim/vehicle_model.hpp"
 #include "sideslip/units.hpp"
 
@@ -112,6 +113,11 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
     }
     effective_vehicle.tire.stiffness_friction_exponent = p;
   }
+  if (const std::string why =
+          integration_stability_problem(effective_vehicle, options.entry_speed_mps,
+                                        std::max(surface.mu_left, surface.mu_right), dt);
+      !why.empty())
+    throw InputError(fmt::format("integration step: {}", why));
   const VehicleModel model(effective_vehicle);
   const PreviewDriver driver(maneuver.driver, vehicle.nominal);
   SpeedController speed_controller(maneuver.speed_control, model);

@@ -104,7 +104,13 @@ void prepare_truth(Truth& t) {
     sim::SurfaceSpec surface;
     surface.mu_left = s.mu_left;
     surface.mu_right = s.mu_right;
-    sim::SimulationResult result = sim::run_simulation(vehicle, maneuver, surface, options);
+    sim::SimulationResult result = [&] {
+      try {
+        return sim::run_simulation(vehicle, maneuver, surface, options);
+      } catch (const InputError& e) {  // the simulator does not know the case or the file
+        throw InputError(fmt::format("case '{}': {}: {}", t.case_name, sim_vehicle_path, e.what()));
+      }
+    }();
     t.spun_out = result.summary.spun_out;
     t.spun_out_at_s = result.summary.simulated_s;
     if (result.summary.diverged) {  // never skipped: not a spin-out but a step too long for the vehicle

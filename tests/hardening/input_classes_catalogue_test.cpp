@@ -191,6 +191,20 @@ const std::vector<BadInput>& catalogue() {
          return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("wheel_spin_inertia_kgm2", "0")));
        },
        "v\\.json: key 'simulation\\.wheel_spin_inertia_kgm2': 0 is outside the physical range"},
+      // Inside the ranges, too stiff for the 1 ms RK4 step: refused before the run, naming the mode
+      // (integration_stability.hpp); it used to blow up, finite, and end as a spin-out.
+      {"SimWheelTooLightForTheStep",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("wheel_spin_inertia_kgm2", "0.01")));
+       },
+       "v\\.json: integration step: 0\\.001 s is too long for the wheel spin mode of this vehicle .*set by "
+       "simulation\\.wheel_spin_inertia_kgm2.*RK4 is stable on it only up to 5\\.43e-05 s"},
+      {"SimRollDamperTooStiffForTheStep",
+       [](const ScratchDir& d) {
+         return simulate_with_vehicle(
+             d, file(d, "v.json", vehicle_with("roll_damping_front_nms_per_rad", "1e7")));
+       },
+       "v\\.json: integration step: 0\\.001 s is too long for the roll mode of this vehicle"},
       {"SimLoadTransferLagZero",
        [](const ScratchDir& d) {
          return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("load_transfer_lag_s", "0")));

@@ -1,8 +1,8 @@
 // Every vehicle file the repository ships (configs/vehicles/**) lies inside the physical ranges the
 // loaders check (src/config/vehicle_json.cpp, src/config/sim_vehicle_json.cpp), and one with a
 // `simulation` section drives the double lane change to its end through the real executable: the
-// ranges reject no real vehicle, and the joint checks (sprung CG, roll and pitch stiffness against
-// ms g h') hold for every one.
+// ranges reject no real vehicle, the joint checks (sprung CG, roll and pitch stiffness against ms g h')
+// hold for every one, and so does the integration-step check at the default step.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 
 #include "sideslip/config/sim_vehicle_json.hpp"
 #include "sideslip/config/vehicle_json.hpp"
+#include "sideslip/sim/integration_stability.hpp"
 #include "support/cli_runner.hpp"
 
 namespace sideslip::testing {
@@ -35,7 +36,12 @@ TEST(ShippedVehicles, EveryFileIsInsideThePhysicalRanges) {
     ASSERT_NO_THROW(v = load_vehicle_file(path.string()));
     if (v.simulation.is_null()) continue;
     ++with_simulation;
-    EXPECT_NO_THROW(sim::sim_vehicle_from_file(v, path.string()));
+    sim::SimVehicle vehicle;
+    ASSERT_NO_THROW(vehicle = sim::sim_vehicle_from_file(v, path.string()));
+    // The default 1 ms RK4 step is stable on its fastest modes from 11 to 180 km/h, at µ up to 1.2.
+    for (const double speed_mps : {3.0, 10.0, 30.0, 50.0}) {
+      EXPECT_EQ(sim::integration_stability_problem(vehicle, speed_mps, 1.2, 1e-3), "") << speed_mps << " m/s";
+    }
   }
   EXPECT_GE(with_simulation, 3);
 }

@@ -4,6 +4,10 @@
 // peak, so the peak slip (hence every tire force) is NaN from the first step.
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "sideslip/error.hpp"
+
 #include "sim_test_support.hpp"
 
 namespace sideslip::sim {
@@ -31,15 +35,19 @@ TEST(Divergence, TheShippedVehicleNeverDiverges) {
   EXPECT_FALSE(s.spun_out);
 }
 
-// A blow-up that stays finite long enough to trip the spin-out checks is a spin-out alone (the
-// documented limit of the flag): a 1 ns load-transfer lag at a 1 ms step.
-TEST(Divergence, AFiniteBlowUpIsASpinOut) {
+// A step too long for the vehicle's fastest mode is refused before the run (integration_stability.hpp)
+// instead of blowing up, finite, into a "spin-out": a 1 ns load-transfer lag at a 1 ms step.
+TEST(Divergence, AStepTooLongForTheVehicleIsRefusedBeforeTheRun) {
   SimVehicle stiff = big_suv();
   stiff.load_transfer_lag_s = 1e-9;
   const ManeuverSpec turn = open_loop_constant(0.5, 0.1, 2.0);
-  const SimSummary s = run_simulation(stiff, turn, SurfaceSpec{}, options_at(20.0)).summary;
-  EXPECT_TRUE(s.spun_out);
-  EXPECT_FALSE(s.completed);
+  try {
+    run_simulation(stiff, turn, SurfaceSpec{}, options_at(20.0));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("load transfer mode"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("simulation.suspension.load_transfer_lag_s"), std::string::npos);
+  }
 }
 
 }  // namespace

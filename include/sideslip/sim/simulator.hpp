@@ -46,8 +46,9 @@ struct SimSummary {
   bool completed = false;  // reached the end without spinning out
   bool spun_out = false;   // |β| exceeded kSpinOutBeta_rad or vx fell below 2 m/s
   // A state became non-finite (then spun_out is set too): not a spin-out but a breakdown of the
-  // model or the integration (a NaN from the tire law, a step that overflows at once). A slower
-  // blow-up usually trips the spin-out checks first and is reported as spun_out alone.
+  // model or the integration (a NaN from the tire law, a step that overflows at once). A step too long
+  // for the vehicle's fastest modes at the entry is refused before the run (integration_stability.hpp);
+  // a mode that stiffens later can still blow up, trip the spin-out checks first and read as spun_out.
   bool diverged = false;
   double simulated_s = 0.0;
   double peak_abs_beta_rad = 0.0;

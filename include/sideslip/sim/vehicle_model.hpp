@@ -98,6 +98,8 @@ class VehicleModel {
   const Tire& tire() const { return tire_; }
   double roll_arm_m() const { return roll_arm_m_; }    // h': sprung CG above the roll axis
   double pitch_arm_m() const { return pitch_arm_m_; }  // hp: sprung CG above the pitch centre
+  double roll_inertia_axis_kgm2() const { return roll_inertia_axis_kgm2_; }    // Ixs + ms h'²
+  double pitch_inertia_axis_kgm2() const { return pitch_inertia_axis_kgm2_; }  // Iys + ms hp²
   const SimVehicle& vehicle() const { return vehicle_; }
 
   // Axle cornering stiffness of the simulator's own tires at the given per-tire load.
