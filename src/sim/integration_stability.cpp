@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sideslip/sim/simulator.hpp"
 #include "sideslip/sim/vehicle_model.hpp"
 #include "sideslip/units.hpp"
 
@@ -71,8 +72,23 @@ double longest_stable_step_s(std::complex<double> eigenvalue, double upper_bound
   return lo;
 }
 
+double suggested_step_s(double longest_stable_s, const std::vector<double>& multiples) {
+  for (int exponent = static_cast<int>(std::floor(std::log10(longest_stable_s))); exponent >= -5; --exponent) {
+    for (const double mantissa : {5.0, 2.5, 2.0, 1.0}) {
+      const double step = mantissa * std::pow(10.0, exponent);
+      if (step > longest_stable_s || step < kMinIntegrationStep_s * (1.0 - 1e-9)) continue;
+      const bool divides = std::all_of(multiples.begin(), multiples.end(), [&](double m) {
+        const double n = m / step;
+        return n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) <= 1e-9 * n;
+      });
+      if (divides) return step;
+    }
+  }
+  return 0.0;
+}
+
 std::string integration_stability_problem(const SimVehicle& vehicle, double speed_mps, double max_mu,
-                                          double step_s) {
+                                          double step_s, const std::vector<double>& multiples) {
   const LinearMode* fastest = nullptr;
   double longest = step_s;
   const std::vector<LinearMode> modes = straight_running_modes(vehicle, speed_mps, max_mu);
@@ -91,10 +107,16 @@ std::string integration_stability_problem(const SimVehicle& vehicle, double spee
   const std::string eigenvalue =
       l.imag() == 0.0 ? fmt::format("{:.4g}", l.real())
                       : fmt::format("{:.4g} {} {:.4g}i", l.real(), l.imag() < 0.0 ? "-" : "+", std::abs(l.imag()));
+  const double suggestion = suggested_step_s(longest, multiples);
+  const std::string advice =
+      suggestion > 0.0
+          ? fmt::format("use {:g} s (--integration-step-s, simulate.integration_step_s) or check those keys",
+                        suggestion)
+          : fmt::format("no step of at least {:g} s is stable; check those keys", kMinIntegrationStep_s);
   return fmt::format(
       "{} s is too long for the {} mode of this vehicle (eigenvalue {} 1/s in straight running at {:.3g} m/s; "
-      "set by {}): RK4 is stable on it only up to {:.3g} s. Use a shorter integration step or check those keys",
-      step_s, fastest->name, eigenvalue, speed_mps, fastest->keys, longest);
+      "set by {}): RK4 is stable on it only up to {:.3g} s: {}",
+      step_s, fastest->name, eigenvalue, speed_mps, fastest->keys, longest, advice);
 }
 
 }  // namespace sideslip::sim

@@ -115,7 +115,8 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
   }
   if (const std::string why =
           integration_stability_problem(effective_vehicle, options.entry_speed_mps,
-                                        std::max(surface.mu_left, surface.mu_right), dt);
+                                        std::max(surface.mu_left, surface.mu_right), dt,
+                                        {options.output_step_s, options.driver_step_s});
       !why.empty())
     throw InputError(fmt::format("integration step: {}", why));
   const VehicleModel model(effective_vehicle);

@@ -198,7 +198,8 @@ const std::vector<BadInput>& catalogue() {
          return simulate_with_vehicle(d, file(d, "v.json", vehicle_with("wheel_spin_inertia_kgm2", "0.01")));
        },
        "v\\.json: integration step: 0\\.001 s is too long for the wheel spin mode of this vehicle .*set by "
-       "simulation\\.wheel_spin_inertia_kgm2.*RK4 is stable on it only up to 5\\.43e-05 s"},
+       "simulation\\.wheel_spin_inertia_kgm2.*RK4 is stable on it only up to 5\\.43e-05 s: use 5e-05 s "
+       "\\(--integration-step-s, simulate\\.integration_step_s\\) or check those keys"},
       {"SimRollDamperTooStiffForTheStep",
        [](const ScratchDir& d) {
          return simulate_with_vehicle(

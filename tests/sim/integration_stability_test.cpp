@@ -31,6 +31,16 @@ TEST(IntegrationStability, Rk4StabilityFunctionHasItsKnownBoundaries) {
   EXPECT_EQ(longest_stable_step_s({-1000.0, 0.0}, 1e-3), 1e-3);  // stable at the bound: the bound
 }
 
+// The suggested step: the largest 1, 2, 2.5 or 5 × 10^k below the stable limit that divides the output
+// and driver steps into whole steps, none below the 10 µs floor.
+TEST(IntegrationStability, SuggestedStepIsARoundDivisorBelowTheLimit) {
+  EXPECT_EQ(suggested_step_s(5.43e-5, {0.01}), 5e-5);
+  EXPECT_EQ(suggested_step_s(3.15e-4, {0.01, 0.01}), 2.5e-4);
+  EXPECT_EQ(suggested_step_s(1e-3, {0.01}), 1e-3);
+  EXPECT_EQ(suggested_step_s(6e-4, {0.0012}), 2e-4);  // 5e-4 and 2.5e-4 do not divide 1.2 ms
+  EXPECT_EQ(suggested_step_s(5e-6, {0.01}), 0.0);     // below kMinIntegrationStep_s
+}
+
 // The wheel-spin and roll eigenvalues are the model's own: a perturbation of one wheel's spin and of the
 // roll rate in straight running changes their derivatives by λ times the perturbation.
 TEST(IntegrationStability, ModesAreTheModelsJacobianInStraightRunning) {
@@ -74,12 +84,12 @@ TEST(IntegrationStability, ModesAreTheModelsJacobianInStraightRunning) {
 
 TEST(IntegrationStability, TheShippedVehicleIsStableAtTheDefaultStep) {
   for (const double speed : {3.0, 20.0, 50.0}) {
-    EXPECT_EQ(integration_stability_problem(big_suv(), speed, 1.0, 1e-3), "") << speed << " m/s";
+    EXPECT_EQ(integration_stability_problem(big_suv(), speed, 1.0, 1e-3, {0.01}), "") << speed << " m/s";
   }
 }
 
-// A wheel of 0.01 kg·m² (in its range) at 80 km/h: the check says the wheel-spin mode needs about 54 µs;
-// at 50 µs the run completes, at 1 ms it would have blown up (and, finite, ended as a "spin-out").
+// A wheel of 0.01 kg·m² (in its range) at 80 km/h: the check says the wheel-spin mode needs about 54 µs
+// and suggests 50 µs; at 50 µs the run completes, at 1 ms it would have blown up (and, finite, ended as a "spin-out").
 TEST(IntegrationStability, ALightWheelNeedsTheStepTheCheckNames) {
   SimVehicle light = big_suv();
   light.wheel_spin_inertia_kgm2 = 0.01;
@@ -93,13 +103,14 @@ TEST(IntegrationStability, ALightWheelNeedsTheStepTheCheckNames) {
     EXPECT_NE(what.find("integration step: 0.001 s is too long for the wheel spin mode"), std::string::npos)
         << what;
     EXPECT_NE(what.find("simulation.wheel_spin_inertia_kgm2"), std::string::npos) << what;
+    EXPECT_NE(what.find("only up to 5.37e-05 s: use 5e-05 s (--integration-step-s"), std::string::npos) << what;
   }
   const std::complex<double> spin = straight_running_modes(light, 22.0, 0.85).front().eigenvalue;
   const double needed = longest_stable_step_s(spin, 1e-3);
   EXPECT_GT(needed, 5e-5);
   EXPECT_LT(needed, 6e-5);
   o.integration_step_s = 5e-5;
-  EXPECT_EQ(integration_stability_problem(light, 22.0, 0.85, o.integration_step_s), "");
+  EXPECT_EQ(integration_stability_problem(light, 22.0, 0.85, o.integration_step_s, {0.01}), "");
   const SimSummary s = run_simulation(light, turn, SurfaceSpec{}, o).summary;
   EXPECT_TRUE(s.completed);
   EXPECT_FALSE(s.spun_out);
@@ -109,7 +120,7 @@ TEST(IntegrationStability, ALightWheelNeedsTheStepTheCheckNames) {
 TEST(IntegrationStability, AStiffRollDamperIsNamed) {
   SimVehicle damped = big_suv();
   damped.roll_damping_front_nms_per_rad = 1e7;
-  const std::string why = integration_stability_problem(damped, 22.0, 0.85, 1e-3);
+  const std::string why = integration_stability_problem(damped, 22.0, 0.85, 1e-3, {0.01});
   EXPECT_NE(why.find("the roll mode"), std::string::npos) << why;
   EXPECT_NE(why.find("roll_damping_*"), std::string::npos) << why;
 }

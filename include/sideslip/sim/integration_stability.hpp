@@ -40,9 +40,15 @@ std::vector<LinearMode> straight_running_modes(const SimVehicle& vehicle, double
 // The longest step T ≤ upper_bound_s with |R(λ τ)| ≤ 1 for every τ ≤ T (found by bisection to 0.1 %).
 double longest_stable_step_s(std::complex<double> eigenvalue, double upper_bound_s);
 
+// The step to suggest below `longest_stable_s`: the largest of 1, 2, 2.5 or 5 × 10^k that is at least
+// kMinIntegrationStep_s and divides every one of `multiples` (the output and driver steps) into whole
+// steps; 0 when there is none.
+double suggested_step_s(double longest_stable_s, const std::vector<double>& multiples);
+
 // Empty when every mode is stable at `step_s`; else the reason, naming the fastest unstable mode, its
-// keys and the longest stable step ("the wheel spin mode (λ = −45000 1/s at 22.2 m/s; …) needs …").
+// keys, the longest stable step and a step to use that divides `multiples` ("… RK4 is stable on it only
+// up to 5.43e-05 s: use 5e-05 s …").
 std::string integration_stability_problem(const SimVehicle& vehicle, double speed_mps, double max_mu,
-                                          double step_s);
+                                          double step_s, const std::vector<double>& multiples);
 
 }  // namespace sideslip::sim
