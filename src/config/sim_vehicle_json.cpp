@@ -101,10 +101,7 @@ void check_body_geometry(const SimVehicle& v, const std::string& source) {
   if (!(hs > v.pitch_centre_height_m)) {
     fail("suspension.pitch_centre_height_m", fmt::format("must be below the sprung-mass CG ({:.3f} m)", hs));
   }
-  const VehicleParams& p = v.nominal;
-  const double wheelbase = v.wheelbase_m();
-  const double roll_axis_m = v.roll_centre_height_front_m * p.cg_to_rear_axle_m / wheelbase +
-                             v.roll_centre_height_rear_m * p.cg_to_front_axle_m / wheelbase;
+  const double roll_axis_m = v.roll_axis_height_m();
   const double weight_n = v.sprung_mass_kg * units::kStandardGravity_mps2;
   const double roll_needed = weight_n * (hs - roll_axis_m);
   if (!(v.roll_stiffness_front_nm_per_rad + v.roll_stiffness_rear_nm_per_rad > roll_needed)) {

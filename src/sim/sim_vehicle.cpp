@@ -14,6 +14,11 @@ double SimVehicle::sprung_cg_height_m() const {
          sprung_mass_kg;
 }
 
+double SimVehicle::roll_axis_height_m() const {
+  return roll_centre_height_front_m * nominal.cg_to_rear_axle_m / wheelbase_m() +
+         roll_centre_height_rear_m * nominal.cg_to_front_axle_m / wheelbase_m();
+}
+
 double SimVehicle::static_load_front_n() const {
   return 0.5 * nominal.mass_kg * units::kStandardGravity_mps2 * nominal.cg_to_rear_axle_m / wheelbase_m();
 }

@@ -29,11 +29,8 @@ VehicleModel::VehicleModel(const SimVehicle& vehicle) : vehicle_(vehicle), tire_
   static_load_rear_n_ = vehicle_.static_load_rear_n();
   const double wheelbase = vehicle_.wheelbase_m();
   sprung_share_front_ = p.cg_to_rear_axle_m / wheelbase;
-  // Roll axis height under the CG: linear between the roll centres.
-  const double roll_axis_height = vehicle_.roll_centre_height_front_m * p.cg_to_rear_axle_m / wheelbase +
-                                  vehicle_.roll_centre_height_rear_m * p.cg_to_front_axle_m / wheelbase;
   const double hs = vehicle_.sprung_cg_height_m();
-  roll_arm_m_ = hs - roll_axis_height;
+  roll_arm_m_ = hs - vehicle_.roll_axis_height_m();
   pitch_arm_m_ = hs - vehicle_.pitch_centre_height_m;
   roll_inertia_axis_kgm2_ = vehicle_.roll_inertia_kgm2 + vehicle_.sprung_mass_kg * roll_arm_m_ * roll_arm_m_;
   pitch_inertia_axis_kgm2_ =

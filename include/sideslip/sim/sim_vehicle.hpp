@@ -56,6 +56,8 @@ struct SimVehicle {
   double unsprung_mass_kg() const { return nominal.mass_kg - sprung_mass_kg; }
   // Height of the sprung-mass CG, from m h = ms hs + mu r_w (unsprung masses at the wheel centres).
   double sprung_cg_height_m() const;
+  // Height of the roll axis under the CG: linear between the front and rear roll centres.
+  double roll_axis_height_m() const;
   // Static vertical load of one front / rear tire (N).
   double static_load_front_n() const;
   double static_load_rear_n() const;
