@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "sideslip/sim/simulator.hpp"
-#include "sideslip/sim/vehicle_model.hpp"
 #include "sideslip/units.hpp"
 
 namespace sideslip::sim {
@@ -28,8 +27,8 @@ std::complex<double> rk4_stability_function(std::complex<double> z) {
   return 1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)));  // Horner form of R(z)
 }
 
-std::vector<LinearMode> straight_running_modes(const SimVehicle& vehicle, double speed_mps, double max_mu) {
-  const VehicleModel model(vehicle);
+std::vector<LinearMode> straight_running_modes(const VehicleModel& model, double speed_mps, double max_mu) {
+  const SimVehicle& vehicle = model.vehicle();
   std::vector<LinearMode> modes;
   const double rw = vehicle.nominal.wheel_radius_m;
   const double load_n = std::max(vehicle.static_load_front_n(), vehicle.static_load_rear_n());
@@ -87,11 +86,11 @@ double suggested_step_s(double longest_stable_s, const std::vector<double>& mult
   return 0.0;
 }
 
-std::string integration_stability_problem(const SimVehicle& vehicle, double speed_mps, double max_mu,
+std::string integration_stability_problem(const VehicleModel& model, double speed_mps, double max_mu,
                                           double step_s, const std::vector<double>& multiples) {
   const LinearMode* fastest = nullptr;
   double longest = step_s;
-  const std::vector<LinearMode> modes = straight_running_modes(vehicle, speed_mps, max_mu);
+  const std::vector<LinearMode> modes = straight_running_modes(model, speed_mps, max_mu);
   for (const LinearMode& mode : modes) {
     // A mode growing in the model itself (Re λ > 0) is physics, not the integrator's; the joint checks
     // of the vehicle file exclude it (config/physical_range.hpp).

@@ -113,13 +113,12 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
     }
     effective_vehicle.tire.stiffness_friction_exponent = p;
   }
+  const VehicleModel model(effective_vehicle);
   if (const std::string why =
-          integration_stability_problem(effective_vehicle, options.entry_speed_mps,
-                                        std::max(surface.mu_left, surface.mu_right), dt,
-                                        {options.output_step_s, options.driver_step_s});
+          integration_stability_problem(model, options.entry_speed_mps, std::max(surface.mu_left, surface.mu_right),
+                                        dt, {options.output_step_s, options.driver_step_s});
       !why.empty())
     throw InputError(fmt::format("integration step: {}", why));
-  const VehicleModel model(effective_vehicle);
   const PreviewDriver driver(maneuver.driver, vehicle.nominal);
   SpeedController speed_controller(maneuver.speed_control, model);
   const ReferencePath& path = maneuver.path;

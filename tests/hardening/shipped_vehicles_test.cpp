@@ -40,7 +40,8 @@ TEST(ShippedVehicles, EveryFileIsInsideThePhysicalRanges) {
     ASSERT_NO_THROW(vehicle = sim::sim_vehicle_from_file(v, path.string()));
     // The default 1 ms RK4 step is stable on its fastest modes from 11 to 180 km/h, at µ up to 1.2.
     for (const double speed_mps : {3.0, 10.0, 30.0, 50.0}) {
-      EXPECT_EQ(sim::integration_stability_problem(vehicle, speed_mps, 1.2, 1e-3, {0.01}), "") << speed_mps << " m/s";
+      EXPECT_EQ(sim::integration_stability_problem(sim::VehicleModel(vehicle), speed_mps, 1.2, 1e-3, {0.01}), "")
+          << speed_mps << " m/s";
     }
   }
   EXPECT_GE(with_simulation, 3);

@@ -52,7 +52,7 @@ TEST(IntegrationStability, ModesAreTheModelsJacobianInStraightRunning) {
   u.road_mu.fill(0.85);
   VehicleOutputs o0, o1;
   model.evaluate(x0, u, o0);
-  const std::vector<LinearMode> modes = straight_running_modes(v, speed, 0.85);
+  const std::vector<LinearMode> modes = straight_running_modes(model, speed, 0.85);
   ASSERT_EQ(modes.front().name, "wheel spin");
 
   // The check takes the more loaded axle's wheel.
@@ -84,7 +84,7 @@ TEST(IntegrationStability, ModesAreTheModelsJacobianInStraightRunning) {
 
 TEST(IntegrationStability, TheShippedVehicleIsStableAtTheDefaultStep) {
   for (const double speed : {3.0, 20.0, 50.0}) {
-    EXPECT_EQ(integration_stability_problem(big_suv(), speed, 1.0, 1e-3, {0.01}), "") << speed << " m/s";
+    EXPECT_EQ(integration_stability_problem(VehicleModel(big_suv()), speed, 1.0, 1e-3, {0.01}), "") << speed << " m/s";
   }
 }
 
@@ -105,12 +105,13 @@ TEST(IntegrationStability, ALightWheelNeedsTheStepTheCheckNames) {
     EXPECT_NE(what.find("simulation.wheel_spin_inertia_kgm2"), std::string::npos) << what;
     EXPECT_NE(what.find("only up to 5.37e-05 s: use 5e-05 s (--integration-step-s"), std::string::npos) << what;
   }
-  const std::complex<double> spin = straight_running_modes(light, 22.0, 0.85).front().eigenvalue;
+  const VehicleModel light_model(light);
+  const std::complex<double> spin = straight_running_modes(light_model, 22.0, 0.85).front().eigenvalue;
   const double needed = longest_stable_step_s(spin, 1e-3);
   EXPECT_GT(needed, 5e-5);
   EXPECT_LT(needed, 6e-5);
   o.integration_step_s = 5e-5;
-  EXPECT_EQ(integration_stability_problem(light, 22.0, 0.85, o.integration_step_s, {0.01}), "");
+  EXPECT_EQ(integration_stability_problem(light_model, 22.0, 0.85, o.integration_step_s, {0.01}), "");
   const SimSummary s = run_simulation(light, turn, SurfaceSpec{}, o).summary;
   EXPECT_TRUE(s.completed);
   EXPECT_FALSE(s.spun_out);
@@ -120,7 +121,7 @@ TEST(IntegrationStability, ALightWheelNeedsTheStepTheCheckNames) {
 TEST(IntegrationStability, AStiffRollDamperIsNamed) {
   SimVehicle damped = big_suv();
   damped.roll_damping_front_nms_per_rad = 1e7;
-  const std::string why = integration_stability_problem(damped, 22.0, 0.85, 1e-3, {0.01});
+  const std::string why = integration_stability_problem(VehicleModel(damped), 22.0, 0.85, 1e-3, {0.01});
   EXPECT_NE(why.find("the roll mode"), std::string::npos) << why;
   EXPECT_NE(why.find("roll_damping_*"), std::string::npos) << why;
 }

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "sideslip/sim/sim_vehicle.hpp"
+#include "sideslip/sim/vehicle_model.hpp"
 
 namespace sideslip::sim {
 
@@ -34,8 +34,8 @@ struct LinearMode {
   std::complex<double> eigenvalue;  // 1/s
 };
 
-// The modes above for `vehicle` in straight running at `speed_mps` on friction up to `max_mu`.
-std::vector<LinearMode> straight_running_modes(const SimVehicle& vehicle, double speed_mps, double max_mu);
+// The modes above for `model`'s vehicle in straight running at `speed_mps` on friction up to `max_mu`.
+std::vector<LinearMode> straight_running_modes(const VehicleModel& model, double speed_mps, double max_mu);
 
 // The longest step T ≤ upper_bound_s with |R(λ τ)| ≤ 1 for every τ ≤ T (found by bisection to 0.1 %).
 double longest_stable_step_s(std::complex<double> eigenvalue, double upper_bound_s);
@@ -48,7 +48,7 @@ double suggested_step_s(double longest_stable_s, const std::vector<double>& mult
 // Empty when every mode is stable at `step_s`; else the reason, naming the fastest unstable mode, its
 // keys, the longest stable step and a step to use that divides `multiples` ("… RK4 is stable on it only
 // up to 5.43e-05 s: use 5e-05 s …").
-std::string integration_stability_problem(const SimVehicle& vehicle, double speed_mps, double max_mu,
+std::string integration_stability_problem(const VehicleModel& model, double speed_mps, double max_mu,
                                           double step_s, const std::vector<double>& multiples);
 
 }  // namespace sideslip::sim
