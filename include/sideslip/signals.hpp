@@ -149,7 +149,9 @@ struct Estimate {
   double beta_rad = 0.0;
   double vx_mps = 0.0;
   double vy_mps = 0.0;
-  double sigma_beta_rad = kNaN;  // standard deviation of β̂ where the estimator has a covariance
+  // σβ², the variance of β̂ where the estimator has a covariance (NaN elsewhere). The variance, not σβ:
+  // the scores need only σβ² and the square root is left to the writers that print σβ.
+  double beta_variance_rad2 = kNaN;
   GateMask gates;
   std::array<Innovation, kInnovationKindCount> innovations{};  // indexed by InnovationKind
   // The estimator's named internal states (Estimator::record_layout().states, in that order), NaN beyond.
@@ -161,15 +163,15 @@ struct Estimate {
   const Innovation& innovation(InnovationKind k) const { return innovations[static_cast<std::size_t>(k)]; }
 };
 
-// σβ of β = atan(vy/vx) from the covariance of (vx, vy) by the delta method (first-order propagation,
+// σβ² of β = atan(vy/vx) from the covariance of (vx, vy) by the delta method (first-order propagation,
 // e.g. Bar-Shalom, Li & Kirubarajan, "Estimation with Applications to Tracking and Navigation", 2001,
 // §1.4.16): ∇β = [−vy, vx] / (vx² + vy²), σβ² = ∇β P ∇βᵀ. NaN at vx = vy = 0 or for a P that gives a
-// negative σβ² (not positive semi-definite). Written as √(vy² pxx − 2 vx vy pxy + vx² pyy) / (vx² + vy²):
-// one division on the hot path instead of two.
-inline double sideslip_std_rad(double vx_mps, double vy_mps, double pxx, double pxy, double pyy) {
+// negative σβ² (not positive semi-definite). Written as (vy² pxx − 2 vx vy pxy + vx² pyy) / (vx² + vy²)²:
+// one division and no square root on the hot path.
+inline double sideslip_variance_rad2(double vx_mps, double vy_mps, double pxx, double pxy, double pyy) {
   const double n2 = vx_mps * vx_mps + vy_mps * vy_mps;
   const double numerator = vy_mps * vy_mps * pxx - 2.0 * vx_mps * vy_mps * pxy + vx_mps * vx_mps * pyy;
-  return numerator >= 0.0 ? std::sqrt(numerator) / n2 : std::numeric_limits<double>::quiet_NaN();
+  return numerator >= 0.0 ? numerator / (n2 * n2) : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace sideslip

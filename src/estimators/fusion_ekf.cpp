@@ -366,8 +366,8 @@ void FusionEkf::fill_record(Estimate& out, const fusion::State& x, const fusion:
   out.vy_mps = x(fusion::kVy);
   out.beta_rad = x(fusion::kVx) > 0.0 ? std::atan(x(fusion::kVy) / x(fusion::kVx)) : 0.0;
   if (x(fusion::kVx) > 0.0) {
-    out.sigma_beta_rad = sideslip_std_rad(x(fusion::kVx), x(fusion::kVy), p(fusion::kVx, fusion::kVx),
-                                          p(fusion::kVx, fusion::kVy), p(fusion::kVy, fusion::kVy));
+    out.beta_variance_rad2 = sideslip_variance_rad2(x(fusion::kVx), x(fusion::kVy), p(fusion::kVx, fusion::kVx),
+                                                    p(fusion::kVx, fusion::kVy), p(fusion::kVy, fusion::kVy));
   }
   out.covariance = {p(fusion::kVx, fusion::kVx), p(fusion::kVx, fusion::kVy), p(fusion::kVy, fusion::kVy)};
   const bool tire_formed = std::isfinite(tire.innovation);

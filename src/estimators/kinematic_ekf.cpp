@@ -136,11 +136,11 @@ Estimate KinematicEkf::step(const Measurement& m) {
   speed.status = apply_update ? Innovation::Status::kUsed : Innovation::Status::kRejected;
   out.gain = {gain(kVx), gain(kVy)};
   store_covariance(posterior_covariance, out);
-  // σβ of the emitted state with its covariance: P_k after the update, M_k for the literal form's x̄_k.
+  // σβ² of the emitted state with its covariance: P_k after the update, M_k for the literal form's x̄_k.
   const Eigen::Matrix2d& emitted_covariance = literal ? prior_covariance_ : posterior_covariance;
   if (emitted(kVx) >= settings_.min_speed_mps) {
-    out.sigma_beta_rad = sideslip_std_rad(emitted(kVx), emitted(kVy), emitted_covariance(kVx, kVx),
-                                          emitted_covariance(kVx, kVy), emitted_covariance(kVy, kVy));
+    out.beta_variance_rad2 = sideslip_variance_rad2(emitted(kVx), emitted(kVy), emitted_covariance(kVx, kVx),
+                                                    emitted_covariance(kVx, kVy), emitted_covariance(kVy, kVy));
   }
   // 5. Time update (21): x̄_{k+1} = Φ x̂ + Γ u (literal: Φ x̄ + Γ u + L e), M_{k+1} = Φ P Φᵀ + Γ1 Q Γ1ᵀ.
   const Eigen::Vector2d& linearisation_state = literal ? prior_state_ : posterior_state;

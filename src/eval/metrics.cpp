@@ -30,18 +30,18 @@ Metrics metrics_without_reference(std::string estimator, const StepCounts& count
   return m;
 }
 
-UncertaintyScore score_uncertainty(std::span<const double> errors, std::span<const double> sigmas) {
+UncertaintyScore score_uncertainty(std::span<const double> errors, std::span<const double> variances) {
   UncertaintyScore score;
   double nees_sum = 0.0;
   std::size_t covered = 0;
-  // 1.96 = Φ⁻¹(0.975): the two-sided 95 % interval of a normal error.
+  // 1.96 = Φ⁻¹(0.975): the two-sided 95 % interval of a normal error, |e| ≤ 1.96 σ ⇔ e² ≤ 1.96² σ².
   constexpr double kZ95 = 1.959963984540054;
   for (std::size_t k = 0; k < errors.size(); ++k) {
-    const double sigma = sigmas[k];
-    if (!(sigma > 0.0) || !std::isfinite(sigma)) continue;
-    const double normalised = errors[k] / sigma;
-    nees_sum += normalised * normalised;
-    covered += std::abs(errors[k]) <= kZ95 * sigma ? 1 : 0;
+    const double variance = variances[k];
+    if (!(variance > 0.0) || !std::isfinite(variance)) continue;
+    const double squared = errors[k] * errors[k];
+    nees_sum += squared / variance;
+    covered += squared <= kZ95 * kZ95 * variance ? 1 : 0;
     ++score.steps;
   }
   if (score.steps == 0) return score;
@@ -51,16 +51,16 @@ UncertaintyScore score_uncertainty(std::span<const double> errors, std::span<con
 }
 
 Metrics metrics_from_errors(std::string estimator, std::span<double> errors_rad,
-                            std::span<const double> sigma_beta_rad, const StepCounts& counts) {
-  if (counts.steps != errors_rad.size() || sigma_beta_rad.size() != errors_rad.size()) {
+                            std::span<const double> beta_variance_rad2, const StepCounts& counts) {
+  if (counts.steps != errors_rad.size() || beta_variance_rad2.size() != errors_rad.size()) {
     throw std::invalid_argument(
-        fmt::format("metrics_from_errors: {} errors and {} sigmas for {} scored steps", errors_rad.size(),
-                    sigma_beta_rad.size(), counts.steps));
+        fmt::format("metrics_from_errors: {} errors and {} variances for {} scored steps",
+                    errors_rad.size(), beta_variance_rad2.size(), counts.steps));
   }
   Metrics m;
   m.estimator = std::move(estimator);
   m.counts = counts;
-  const UncertaintyScore uncertainty = score_uncertainty(errors_rad, sigma_beta_rad);  // before reordering
+  const UncertaintyScore uncertainty = score_uncertainty(errors_rad, beta_variance_rad2);  // before reordering
   m.nees_mean = uncertainty.nees_mean;
   m.coverage_95 = uncertainty.coverage_95;
   if (errors_rad.empty()) return m;

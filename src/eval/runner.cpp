@@ -13,7 +13,7 @@ namespace {
 
 struct Tally {
   std::vector<double> errors_rad;
-  std::vector<double> sigma_beta_rad;  // σβ of the same steps (NaN where the estimator has none)
+  std::vector<double> beta_variance_rad2;  // σβ² of the same steps (NaN where the estimator has none)
   StepCounts counts;
 };
 
@@ -39,7 +39,7 @@ RunResult run_lockstep(const Trace& truth, std::span<const Measurement> measurem
   std::vector<Tally> tallies(estimators.size());
   for (Tally& t : tallies) {
     t.errors_rad.reserve(scoring ? n : 0);
-    t.sigma_beta_rad.reserve(scoring ? n : 0);
+    t.beta_variance_rad2.reserve(scoring ? n : 0);
   }
   std::vector<Estimate> estimates(estimators.size());
   if (n > 0) {
@@ -61,7 +61,7 @@ RunResult run_lockstep(const Trace& truth, std::span<const Measurement> measurem
       t.counts.add(estimates[i].gates);
       if (scoring) {
         t.errors_rad.push_back(estimates[i].beta_rad - truth.beta_rad[k]);
-        t.sigma_beta_rad.push_back(estimates[i].sigma_beta_rad);
+        t.beta_variance_rad2.push_back(estimates[i].beta_variance_rad2);
       }
     }
     if (sink != nullptr) sink->on_step(k, measurements[k], estimates);
@@ -75,7 +75,7 @@ RunResult run_lockstep(const Trace& truth, std::span<const Measurement> measurem
     Tally& t = tallies[i];
     std::string id(estimators[i]->id());
     result.metrics.push_back(
-        scoring ? metrics_from_errors(std::move(id), t.errors_rad, t.sigma_beta_rad, t.counts)
+        scoring ? metrics_from_errors(std::move(id), t.errors_rad, t.beta_variance_rad2, t.counts)
                 : metrics_without_reference(std::move(id), t.counts));
   }
   return result;

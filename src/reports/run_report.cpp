@@ -130,7 +130,7 @@ void append_header(std::string& out, const std::string& id, const RecordLayout& 
 void append_estimate(std::string& out, const Estimate& e, const RecordLayout& layout) {
   fmt::format_to(std::back_inserter(out), ",{:.9g},{:d},{:d},{:d}", units::rad_to_deg(e.beta_rad),
                  e.gates.fallback() ? 1 : 0, e.gates.gated() ? 1 : 0, e.gates.fault() ? 1 : 0);
-  append_cell(out, units::rad_to_deg(e.sigma_beta_rad));
+  append_cell(out, units::rad_to_deg(std::sqrt(e.beta_variance_rad2)));  // σβ from the record's σβ²
   fmt::format_to(std::back_inserter(out), ",{:d}", e.gates.bits);
   for (std::size_t s = 0; s < kInnovationKindCount; ++s) {
     if (!layout.innovations[s]) continue;

@@ -35,8 +35,8 @@ double chi_square_quantile(double dof, double z) {
 struct NeesAt {
   double middle = 0.0;  // step kSteps / 2
   double final = 0.0;   // step kSteps − 1
-  // β̂ − β and the record's σβ at the final step of every run (independent across runs).
-  std::vector<double> beta_errors_rad, sigma_beta_rad;
+  // β̂ − β and the record's σβ² at the final step of every run (independent across runs).
+  std::vector<double> beta_errors_rad, beta_variance_rad2;
 };
 
 // Truth: x_{k+1} = x_k + T (A(r_k) x_k + u_k) with the true r, u; x_0 ~ N([20, 0], P0). Measurements:
@@ -80,7 +80,7 @@ NeesAt mean_nees(const EstimatorSettings& truth_settings, const EstimatorSetting
       if (k == kSteps - 1) {
         sum.final += nees;
         sum.beta_errors_rad.push_back(e.beta_rad - std::atan(x(kVy) / x(kVx)));
-        sum.sigma_beta_rad.push_back(e.sigma_beta_rad);
+        sum.beta_variance_rad2.push_back(e.beta_variance_rad2);
       }
       x += t * (kinematic::system_matrix(r) * x + Eigen::Vector2d(ax, ay));
     }
@@ -116,7 +116,7 @@ TEST(EkfConsistency, SideslipSigmaIsConsistentInTheScoredMetrics) {
   // 1e-5 relative) the NEES mean is χ²_N / N and the covered count Binomial(N, 0.95), N = kRuns.
   const EstimatorSettings s;
   NeesAt nees = mean_nees(s, s);
-  const Metrics m = metrics_from_errors("ekf", nees.beta_errors_rad, nees.sigma_beta_rad, {.steps = kRuns});
+  const Metrics m = metrics_from_errors("ekf", nees.beta_errors_rad, nees.beta_variance_rad2, {.steps = kRuns});
   const auto [lo, hi] =
       std::pair{chi_square_quantile(kRuns, -1.959964) / kRuns, chi_square_quantile(kRuns, 1.959964) / kRuns};
   const double cover_half = 1.959964 * std::sqrt(0.95 * 0.05 / kRuns);
@@ -130,7 +130,7 @@ TEST(EkfConsistency, SideslipSigmaIsConsistentInTheScoredMetrics) {
   pessimistic.ekf.yaw_rate_noise_rad_s *= 10.0;
   pessimistic.ekf.accel_noise_mps2 *= 10.0;
   NeesAt wide = mean_nees(s, pessimistic);
-  const Metrics w = metrics_from_errors("ekf", wide.beta_errors_rad, wide.sigma_beta_rad, {.steps = kRuns});
+  const Metrics w = metrics_from_errors("ekf", wide.beta_errors_rad, wide.beta_variance_rad2, {.steps = kRuns});
   EXPECT_LT(w.nees_mean, lo);
 }
 

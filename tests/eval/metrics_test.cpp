@@ -14,14 +14,14 @@
 namespace sideslip {
 namespace {
 
-std::vector<double> no_sigma(std::size_t n) { return std::vector<double>(n, Estimate::kNaN); }
+std::vector<double> no_variance(std::size_t n) { return std::vector<double>(n, Estimate::kNaN); }
 
 TEST(Metrics, StatisticsOfKnownErrors) {
   // Errors in degrees: -2, 1, 1, 4 → max 4, mean |e| 2, rms sqrt(22/4), bias 1.
   std::vector<double> e = {units::deg_to_rad(-2), units::deg_to_rad(1), units::deg_to_rad(1),
                            units::deg_to_rad(4)};
   const Metrics m =
-      metrics_from_errors("x", e, no_sigma(e.size()),
+      metrics_from_errors("x", e, no_variance(e.size()),
                           {.fallback_steps = 1, .gated_steps = 2, .fault_steps = 3, .steps = e.size()});
   EXPECT_EQ(m.estimator, "x");
   EXPECT_NEAR(m.max_abs_deg, 4.0, 1e-12);
@@ -53,7 +53,7 @@ TEST(Metrics, InequalitiesBetweenTheStatisticsHold) {
   // |bias| ≤ mean|e| ≤ rms ≤ max and p95 ≤ max, for any errors (Jensen / Cauchy-Schwarz).
   std::vector<double> e;
   for (int i = 0; i < 500; ++i) e.push_back(0.01 * std::sin(0.37 * i) + 0.002 * std::cos(3.1 * i) + 0.001);
-  const Metrics m = metrics_from_errors("x", e, no_sigma(e.size()), {.steps = e.size()});
+  const Metrics m = metrics_from_errors("x", e, no_variance(e.size()), {.steps = e.size()});
   EXPECT_LE(std::abs(m.bias_deg), m.mean_abs_deg);
   EXPECT_LE(m.mean_abs_deg, m.rms_deg);
   EXPECT_LE(m.rms_deg, m.max_abs_deg);
@@ -71,8 +71,8 @@ TEST(Metrics, EmptyWindowGivesZeros) {
 TEST(Metrics, ErrorsMustMatchTheScoredSteps) {
   // One error per scored step: a count that disagrees is a caller's bug, not a metric.
   std::vector<double> e = {0.1, 0.2};
-  EXPECT_THROW(metrics_from_errors("x", e, no_sigma(2), {.steps = 3}), std::invalid_argument);
-  EXPECT_THROW(metrics_from_errors("x", e, no_sigma(3), {.steps = 2}), std::invalid_argument);
+  EXPECT_THROW(metrics_from_errors("x", e, no_variance(2), {.steps = 3}), std::invalid_argument);
+  EXPECT_THROW(metrics_from_errors("x", e, no_variance(3), {.steps = 2}), std::invalid_argument);
 }
 
 TEST(Metrics, EstimateOnlyKeepsEveryCount) {
@@ -87,10 +87,10 @@ TEST(Metrics, EstimateOnlyKeepsEveryCount) {
   EXPECT_EQ(m.counts, counts);
 }
 
-// Errors drawn as N(0, σk²) with the σk the "estimator" states: e²/σ² is χ²₁ per step, so over n
+// Errors drawn as N(0, σk²) with the σk² the "estimator" states: e²/σ² is χ²₁ per step, so over n
 // independent steps the NEES mean is χ²_n / n (expected 1) and the covered count Binomial(n, 0.95).
 struct ConsistentDraw {
-  std::vector<double> errors_rad, sigmas_rad;
+  std::vector<double> errors_rad, variances_rad2;
 };
 ConsistentDraw consistent_draw(std::size_t n, double stated_over_true) {
   Rng rng(derive_stream_seed(23, 0, 0));
@@ -98,7 +98,7 @@ ConsistentDraw consistent_draw(std::size_t n, double stated_over_true) {
   for (std::size_t k = 0; k < n; ++k) {
     const double sigma = 0.001 + 0.02 * static_cast<double>(k % 97) / 97.0;  // 0.06° .. 1.2°, varying
     d.errors_rad.push_back(sigma * rng.normal());
-    d.sigmas_rad.push_back(sigma * stated_over_true);
+    d.variances_rad2.push_back(sigma * stated_over_true * sigma * stated_over_true);
   }
   return d;
 }
@@ -106,7 +106,7 @@ ConsistentDraw consistent_draw(std::size_t n, double stated_over_true) {
 TEST(Metrics, NeesAndCoverageOfAConsistentSigmaLieInTheirMonteCarloIntervals) {
   constexpr std::size_t n = 20000;
   ConsistentDraw d = consistent_draw(n, 1.0);
-  const Metrics m = metrics_from_errors("x", d.errors_rad, d.sigmas_rad, {.steps = n});
+  const Metrics m = metrics_from_errors("x", d.errors_rad, d.variances_rad2, {.steps = n});
   // 99 % intervals: χ²_n quantiles / n for the NEES mean, the normal approximation of the binomial,
   // 0.95 ± 2.576 √(0.95 · 0.05 / n), for the coverage.
   const double nees_lo = chi_square_quantile(0.005, n) / n, nees_hi = chi_square_quantile(0.995, n) / n;
@@ -122,17 +122,17 @@ TEST(Metrics, AnOverconfidentSigmaShowsInBothScores) {
   // The estimator states half its true σ: NEES → 4, coverage → P(|z| ≤ 0.98) = 0.673.
   constexpr std::size_t n = 20000;
   ConsistentDraw d = consistent_draw(n, 0.5);
-  const Metrics m = metrics_from_errors("x", d.errors_rad, d.sigmas_rad, {.steps = n});
+  const Metrics m = metrics_from_errors("x", d.errors_rad, d.variances_rad2, {.steps = n});
   EXPECT_NEAR(m.nees_mean, 4.0, 0.15);
   EXPECT_NEAR(m.coverage_95, 0.673, 0.015);
   EXPECT_GT(m.nees_mean, chi_square_quantile(0.995, n) / n);
 }
 
 TEST(Metrics, StepsWithoutSigmaAreLeftOutOfTheUncertaintyScores) {
-  // Three steps with σ = 1: e = 0, 1, 3 → NEES (0 + 1 + 9)/3, covered 2 of 3; NaN and 0 σ do not count.
+  // Three steps with σ² = 1: e = 0, 1, 3 → NEES (0 + 1 + 9)/3, covered 2 of 3; NaN and 0 σ² do not count.
   std::vector<double> e = {0.0, 1.0, 3.0, 5.0, 7.0};
-  const std::vector<double> sigma = {1.0, 1.0, 1.0, Estimate::kNaN, 0.0};
-  const Metrics m = metrics_from_errors("x", e, sigma, {.steps = 5});
+  const std::vector<double> variance = {1.0, 1.0, 1.0, Estimate::kNaN, 0.0};
+  const Metrics m = metrics_from_errors("x", e, variance, {.steps = 5});
   EXPECT_NEAR(m.nees_mean, 10.0 / 3.0, 1e-12);
   EXPECT_NEAR(m.coverage_95, 2.0 / 3.0, 1e-12);
 }

@@ -59,23 +59,23 @@ double percentile_in_place(std::span<double> values, double q);
 // The step counts of a run without a reference (estimate-only): no error statistics.
 Metrics metrics_without_reference(std::string estimator, const StepCounts& counts);
 
-// Statistics from the scored errors (radians, β̂ − β), the σβ the estimator reported on the same steps
-// (radians; NaN or ≤ 0 where it has none) and the step counts; `errors_rad` is reordered.
-// counts.steps must equal errors_rad.size() and sigma_beta_rad.size(), one value per scored step
+// Statistics from the scored errors (radians, β̂ − β), the σβ² the estimator reported on the same steps
+// (rad²; NaN or ≤ 0 where it has none) and the step counts; `errors_rad` is reordered.
+// counts.steps must equal errors_rad.size() and beta_variance_rad2.size(), one value per scored step
 // (std::invalid_argument otherwise).
 Metrics metrics_from_errors(std::string estimator, std::span<double> errors_rad,
-                            std::span<const double> sigma_beta_rad, const StepCounts& counts);
+                            std::span<const double> beta_variance_rad2, const StepCounts& counts);
 
-// The normalised estimation error squared of a scalar, e²/σ², averaged over the steps with a σ > 0:
+// The normalised estimation error squared of a scalar, e²/σ², averaged over the steps with a σ² > 0:
 // χ²₁ per step for a consistent estimator, so its mean over n independent steps is χ²_n / n, expected 1
 // (Bar-Shalom, Li & Kirubarajan, "Estimation with Applications to Tracking and Navigation", 2001,
 // §5.4.2). `coverage_95` is the share of those steps with |e| ≤ 1.96 σ, Φ(1.96) − Φ(−1.96) = 0.95 for a
-// consistent Gaussian error. Both NaN when no step has a σ.
+// consistent Gaussian error (tested as e² ≤ 1.96² σ²). Both NaN when no step has a σ².
 struct UncertaintyScore {
   double nees_mean = std::numeric_limits<double>::quiet_NaN();
   double coverage_95 = std::numeric_limits<double>::quiet_NaN();
   std::size_t steps = 0;  // steps with a σ
 };
-UncertaintyScore score_uncertainty(std::span<const double> errors, std::span<const double> sigmas);
+UncertaintyScore score_uncertainty(std::span<const double> errors, std::span<const double> variances);
 
 }  // namespace sideslip
