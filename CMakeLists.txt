@@ -66,7 +66,7 @@ file(GLOB SIDESLIP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*
 add_executable(sideslip ${SIDESLIP_CLI_SOURCES})
 target_link_libraries(sideslip PRIVATE sideslip_core CLI11::CLI11)
 
-# Install (README "Install"): the binary; configs, shipped maneuvers, measured laps (with their licence
+# Install (README.md#install): the binary; configs, shipped maneuvers, measured laps (with their licence
 # notice), examples and the plot script under share/sideslip; the bash completion where bash-completion
 # looks; the documents under share/doc/sideslip.
 install(TARGETS sideslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

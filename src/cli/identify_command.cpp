@@ -1,6 +1,6 @@
 // `sideslip identify FILE -o OUT.json`: fits the axle cornering stiffnesses to a log with a reference
-// (eval/stiffness_identification.hpp) and writes the vehicle file with them (README section
-// "`sideslip identify`"). Everything is checked and fitted before the one atomic write.
+// (eval/stiffness_identification.hpp) and writes the vehicle file with them (docs/cli.md#sideslip-identify,
+// docs/identification.md). Everything is checked and fitted before the one atomic write.
 #include <fmt/format.h>
 
 #include <cmath>

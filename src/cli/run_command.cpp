@@ -1,5 +1,5 @@
 // `sideslip run FILE.csv`: one maneuver file through the run pipeline (eval/run_pipeline.hpp), then the
-// error table (README section "`sideslip run`").
+// error table (docs/cli.md#sideslip-run).
 #include <fmt/format.h>
 
 #include <algorithm>

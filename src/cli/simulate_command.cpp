@@ -1,5 +1,5 @@
 // sideslip simulate: runs one maneuver on the reference simulator and writes a CarSim-style CSV
-// (README sections "Maneuver CSV" and "`sideslip simulate`"). A one-line summary goes to stderr.
+// (docs/formats.md#maneuver-csv, docs/cli.md#sideslip-simulate). A one-line summary goes to stderr.
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -9,7 +9,7 @@ namespace sideslip {
 namespace {
 
 // Physically possible values for a road vehicle, from a 50 kg microcar or quad to a 100 t road
-// train (README "Vehicle", configs/vehicles/README.md). Far wider than any real car, so that they
+// train (docs/config.md#vehicle-files, configs/vehicles/README.md). Far wider than any real car, so that they
 // reject only typos and overflows (18446744073709551615 kg), never an unusual vehicle.
 constexpr PhysicalRange kRanges[] = {
     {"mass_kg", 50.0, 100000.0, "kg"},

@@ -18,7 +18,7 @@ namespace sideslip {
 namespace {
 
 // The columns the file has, closest first, and where to map other names: a logger's file read without
-// a config fails here first (README "Other logs: the column map").
+// a config fails here first (docs/formats.md#the-column-map).
 std::string missing_column_help(std::span<const std::string> names,
                                 std::span<const std::string_view> wanted) {
   return file_columns_hint(names, wanted) +

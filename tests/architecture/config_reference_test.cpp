@@ -88,7 +88,7 @@ void for_each_section(Fn&& fn) {
      "12-26).",
      ekf_settings_table(), defaults.estimators.ekf);
   fn("estimators.fusion",
-     "The fusion EKF beyond the paper (README \"Beyond the paper\"); `include/sideslip/estimators/"
+     "The fusion EKF beyond the paper ([fusion.md](fusion.md)); `include/sideslip/estimators/"
      "fusion_settings.hpp` says where each default comes from. Besides each key's bounds, `min_friction` ≤ "
      "`initial_friction` ≤ `max_friction` and `min_cornering_scale` ≤ 1 ≤ `max_cornering_scale`.",
      fusion_settings_table(), defaults.estimators.fusion);
@@ -97,8 +97,7 @@ void for_each_section(Fn&& fn) {
 std::string config_reference_markdown() {
   std::string page = fmt::format(
       "# Config reference\n\n"
-      "The keys of the run config's settings blocks (README section \"Config\" has the rest), generated "
-      "from\n"
+      "The keys of the run config's settings blocks ([config.md](config.md) has the rest), generated from\n"
       "the settings tables (`include/sideslip/setting_table.hpp`, one table per settings struct, e.g.\n"
       "`src/estimators/fusion_settings_table.cpp`). The same tables read and write the config and check the\n"
       "values, so this page cannot disagree with the tool: `tests/architecture/config_reference_test.cpp`\n"
@@ -166,20 +165,20 @@ TEST(ConfigReference, EachSectionListsTheKeysThePrintedConfigHas) {
   });
 }
 
-// One source: the README's Config table links to a generated section instead of listing its keys.
-TEST(ConfigReference, TheReadmeListsNoKeyOfAGeneratedSection) {
-  const std::vector<std::string> readme = split_lines(read_text(kRoot / "README.md"));
+// One source: the config page's table links to a generated section instead of listing its keys.
+TEST(ConfigReference, TheConfigPageListsNoKeyOfAGeneratedSection) {
+  const std::vector<std::string> readme = split_lines(read_text(kRoot / "docs/config.md"));
   const auto links_here = [](const std::string& line) {
-    return line.find("](docs/config_reference.md") != std::string::npos;
+    return line.find("](config_reference.md") != std::string::npos;
   };
-  EXPECT_TRUE(std::any_of(readme.begin(), readme.end(), links_here)) << "README.md does not link " << kPage;
+  EXPECT_TRUE(std::any_of(readme.begin(), readme.end(), links_here)) << "docs/config.md does not link " << kPage;
   for_each_section([&](std::string_view section, std::string_view, auto table, const auto&) {
     for (const auto& field : table) {
       const std::string key = fmt::format("`{}.{}`", section, field.key);
       for (const std::string& line : readme) {
         // The first cell names a row's keys (the others may mention keys as examples).
         if (line.starts_with("| `") && line.substr(0, line.find(" | ", 2)).find(key) != std::string::npos)
-          ADD_FAILURE() << "README.md lists " << key << ", which " << kPage << " documents: " << line;
+          ADD_FAILURE() << "docs/config.md lists " << key << ", which " << kPage << " documents: " << line;
       }
     }
   });

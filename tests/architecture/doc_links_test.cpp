@@ -1,9 +1,12 @@
 // The repository stands alone (issue 15): every relative Markdown link resolves to a file inside it
-// (and its #anchor to a heading there), and no file refers to the documents a fresh clone lacks.
+// (and its #anchor to a heading there), and no file refers to the documents a fresh clone lacks. Code,
+// tests and scripts cite the docs by path and anchor (`docs/formats.md#units`, issue 25): every such
+// citation resolves the same way, and none cites a README section by its title, which nothing checks.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -122,6 +125,34 @@ std::vector<std::string> outside_references_under(const fs::path& root) {
   return found;
 }
 
+// The citations of docs by anchor in the code, tests and scripts: `docs/NAME.md#anchor` and
+// `README.md#anchor` resolve from the repository root; a README cited by section title
+// (README "Config", README section "…") is named too, since no anchor holds it to a heading.
+std::vector<std::string> broken_citations_under(const fs::path& root) {
+  static const std::regex cited(R"re(((?:docs/[\w/.-]+|README)\.md)#([\w.-]+))re");
+  static const std::regex by_title(R"re(\bREADME(?:'s)?,? (?:section |sections )?"|\bREADME,? section\b)re");
+  std::vector<std::string> broken;
+  std::map<fs::path, std::set<std::string>> anchors_of;
+  for (const fs::path& file : scanned_files(root)) {
+    if (file.extension() == ".md") continue;  // Markdown links are checked above
+    const std::string text = read_text(file);
+    if (!is_scanned_text(file, text)) continue;
+    const std::vector<std::string> lines = split_lines(text);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const std::string where = relative_name(file, root) + ":" + std::to_string(k + 1) + ": ";
+      for (auto m = std::sregex_iterator(lines[k].begin(), lines[k].end(), cited); m != std::sregex_iterator();
+           ++m) {
+        const std::string target = (*m)[1].str() + "#" + (*m)[2].str();
+        const std::string reason = broken_link_reason(root, root / "CITING", target, anchors_of);
+        if (!reason.empty()) broken.push_back(where + "cites '" + target + "': " + reason);
+      }
+      if (std::regex_search(lines[k], by_title))
+        broken.push_back(where + "cites a README section by its title; cite docs/PAGE.md#anchor");
+    }
+  }
+  return broken;
+}
+
 std::string joined(const std::vector<std::string>& lines) {
   std::string out;
   for (const std::string& l : lines) out += l + "\n";
@@ -204,7 +235,26 @@ TEST_F(TempTree, OutsideReferencesAreNamedWithFileAndLine) {
                     "', which a fresh clone does not have"}));
 }
 
+TEST_F(TempTree, CitationsInCodeAreCheckedLikeLinks) {
+  write("docs/a.md", "# A\n## Part one\n");
+  write("src/x.cpp",
+        "// docs/a.md#part-one fine\n// docs/a.md#part-two\n// docs/b.md#x\n// (README \"Config\")\n"
+        "// README section \"Install\"\n// the README's \"Config\" section\n// a README.md of a folder\n");
+  EXPECT_EQ(broken_citations_under(root_),
+            (std::vector<std::string>{
+                "src/x.cpp:2: cites 'docs/a.md#part-two': no heading with anchor #part-two",
+                "src/x.cpp:3: cites 'docs/b.md#x': no such file",
+                "src/x.cpp:4: cites a README section by its title; cite docs/PAGE.md#anchor",
+                "src/x.cpp:5: cites a README section by its title; cite docs/PAGE.md#anchor",
+                "src/x.cpp:6: cites a README section by its title; cite docs/PAGE.md#anchor"}));
+}
+
 // ---- The repository itself.
+
+TEST(Repository, EveryDocsCitationInTheCodeResolves) {
+  const std::vector<std::string> broken = broken_citations_under(kRoot);
+  EXPECT_TRUE(broken.empty()) << joined(broken);
+}
 
 TEST(Repository, EveryRelativeMarkdownLinkResolves) {
   const std::vector<std::string> broken = broken_links_under(kRoot);

@@ -23,6 +23,8 @@ using Names = std::set<std::string>;
 const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
 
 std::string readme() { return read_text(kRoot / "README.md"); }
+// The file formats page: the results of `run`, their columns and the trace.
+std::string formats_page() { return read_text(kRoot / "docs/formats.md"); }
 
 // The text between `open` (which must occur in `text`, at or after `from`) and the next `close`.
 std::string between(const std::string& text, const std::string& open, const std::string& close,
@@ -65,7 +67,7 @@ std::string sideslip_stdout(const std::string& args) {
   return o.out;
 }
 
-// --- results: the CSV header, the JSON record, the README's column table ---
+// --- results: the CSV header, the JSON record, the column table of docs/formats.md ---
 
 // The writer's header: the first line of a results CSV.
 std::string written_csv_header() {
@@ -74,22 +76,22 @@ std::string written_csv_header() {
   return csv.substr(0, csv.find('\n'));
 }
 
-TEST(DocsDrift, TheReadmeShowsTheResultsCsvHeaderTheWriterWrites) {
-  EXPECT_EQ(without_newlines(between(readme(), "`--format csv` prints the header `", "`")),
+TEST(DocsDrift, TheFormatsPageShowsTheResultsCsvHeaderTheWriterWrites) {
+  EXPECT_EQ(without_newlines(between(formats_page(), "`--format csv` prints the header `", "`")),
             written_csv_header());
 }
 
-TEST(DocsDrift, TheReadmeShowsTheKeysOfAJsonResult) {
+TEST(DocsDrift, TheFormatsPageShowsTheKeysOfAJsonResult) {
   // `"results": [{"estimator": "aoki", "max_abs_deg": …, …}, …]`: the keys of one result record.
-  const std::string record = between(readme(), "\"results\": [{", "}");
+  const std::string record = between(formats_page(), "\"results\": [{", "}");
   Names written;
   const nlohmann::json record_written = metrics_to_json(Metrics{});
   for (const auto& [key, unused] : record_written.items()) written.insert(key);
   EXPECT_EQ(matches(record, "\"(\\w+)\":"), written) << record;
 }
 
-TEST(DocsDrift, TheReadmeExplainsEveryResultColumn) {
-  const std::string table = between(readme(), "Columns of the results, in every format:", "\n\n`");
+TEST(DocsDrift, TheFormatsPageExplainsEveryResultColumn) {
+  const std::string table = between(formats_page(), "Columns of the results, in every format:", "\n\n`");
   Names explained;
   for (const std::string& line : split_lines(table))
     if (line.starts_with("| `")) explained.merge(matches(line.substr(0, line.find(" | ", 2)), "`(\\w+)`"));

@@ -14,7 +14,7 @@
 namespace sideslip::architecture {
 namespace {
 
-// The floors, lowest first. The README's "Architecture" section draws the same floors
+// The floors, lowest first. docs/architecture.md, section "The floors", draws the same floors
 // (TheReadmeDrawsTheSameFloors holds it to this table). A component may include itself and anything on a
 // lower floor, nothing beside or above it.
 const std::map<std::string, int> kFloorOf = {
@@ -121,12 +121,12 @@ TEST(IncludeGraph, EveryIncludeGoesDownTheFloors) {
   EXPECT_TRUE(violations.empty()) << joined(violations);
 }
 
-// The README's "Architecture" section draws the floors of kFloorOf: every folder on its floor (" 4  eval",
+// docs/architecture.md ("The floors") draws the floors of kFloorOf: every folder on its floor (" 4  eval",
 // several on one line for a shared floor), nothing more.
-TEST(IncludeGraph, TheReadmeDrawsTheSameFloors) {
-  const std::vector<std::string> lines = split_lines(read_text(kRoot / "README.md"));
-  const auto heading = std::find(lines.begin(), lines.end(), "## Architecture");
-  ASSERT_NE(heading, lines.end()) << "README.md has no '## Architecture' section";
+TEST(IncludeGraph, TheArchitecturePageDrawsTheSameFloors) {
+  const std::vector<std::string> lines = split_lines(read_text(kRoot / "docs/architecture.md"));
+  const auto heading = std::find(lines.begin(), lines.end(), "## The floors");
+  ASSERT_NE(heading, lines.end()) << "docs/architecture.md has no '## The floors' section";
   auto open = std::find(heading, lines.end(), "```");
   ASSERT_NE(open, lines.end());
   static const std::regex floor_line(R"re(^\s*(\d+)\s+(.*)$)re");

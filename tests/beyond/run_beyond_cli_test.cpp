@@ -1,5 +1,5 @@
 // End-to-end: `sideslip run` with the issue-8 options (--estimators, calibration, the real-log example
-// of the README, sprung-mass accelerometers), through the shell.
+// of docs/data.md, sprung-mass accelerometers), through the shell.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +19,7 @@ using sideslip::testing::kSourceDir;
 using sideslip::testing::Outcome;
 using sideslip::testing::slurp;
 
-// `sideslip ARGS` from the repository root (the README's commands are written for it).
+// `sideslip ARGS` from the repository root (the docs' commands are written for it).
 class RunBeyond : public sideslip::testing::CliTest {
  protected:
   RunBeyond() : CliTest("beyond", kSourceDir) {}
@@ -47,7 +47,7 @@ TEST_F(RunBeyond, BadEstimatorListsExitTwoNamingTheFlag) {
   }
 }
 
-TEST_F(RunBeyond, TheReadmeRealLogExampleRunsAndFindsTheLoggersOffsets) {
+TEST_F(RunBeyond, TheRealLogExampleRunsAndFindsTheLoggersOffsets) {
   // data/examples/vbox_dlc_high_mu.csv carries IMU offsets (scripts/make_vbox_example): yaw rate
   // +0.4 deg/s, lateral +0.15 m/s², on top of the sprung-mass readings. The auto window is the straight
   // run-up (2.7 s, about 54 samples at 20 Hz resampled to 0.04 s: N ≈ 68), so the offsets come out within
@@ -72,19 +72,7 @@ TEST_F(RunBeyond, TheReadmeRealLogExampleRunsAndFindsTheLoggersOffsets) {
   }
 }
 
-TEST_F(RunBeyond, TheReadmeShowsTheRealOutputOfTheRealLogExample) {
-  // The README's block: the command line, then stderr (two lines) and the table, indented by 4.
-  const std::string command = "run data/examples/vbox_dlc_high_mu.csv --config configs/examples/vbox.json";
-  const std::string readme = slurp(kSourceDir + "/README.md");
-  const std::size_t at = readme.find("    $ ./build/sideslip " + command + "\n");
-  ASSERT_NE(at, std::string::npos);
-  std::istringstream lines(readme.substr(readme.find('\n', at) + 1));
-  std::string shown, line;
-  while (std::getline(lines, line) && line.rfind("    ", 0) == 0) shown += line.substr(4) + "\n";
-  const Outcome o = sideslip(command);
-  ASSERT_EQ(o.code, 0) << o.err;
-  EXPECT_EQ(shown, o.err + o.out);
-}
+// The output docs/data.md shows for this example is compared by tests/architecture/doc_examples_test.cpp.
 
 TEST_F(RunBeyond, CalibrationRemovesAnInjectedGyroOffsetForTheKinematicEstimators) {
   // GIVEN a 0.5 deg/s gyro bias on the paper's DLC WHEN the offsets are calibrated on the run-up THEN the

@@ -228,28 +228,7 @@ TEST_F(InspectCommand, BadInputIsOneLineExitTwoAndNothingWritten) {
   EXPECT_EQ(format.code, 2);
 }
 
-// The README's example prints what the README shows (the draft written to the scratch directory).
-TEST_F(InspectCommand, TheReadmeExamplePrintsWhatTheReadmeShows) {
-  const std::string readme = slurp(kSourceDir + "/README.md");
-  const std::string command =
-      "    $ ./build/sideslip inspect data/real/revs_ferrari250lm_laps1-2.csv -o out/revs_draft.json\n";
-  const std::size_t start = readme.find(command);
-  ASSERT_NE(start, std::string::npos);
-  const std::size_t end = readme.find("\n\n`", start);
-  std::string shown;
-  for (std::size_t line = start + command.size(); line < end + 1;) {
-    const std::size_t next = readme.find('\n', line);
-    const std::string text = readme.substr(line, next - line);
-    shown += (text.size() >= 4 ? text.substr(4) : text) + "\n";
-    line = next + 1;
-  }
-  const std::string draft = (dir_ / "revs_draft.json").string();
-  const Outcome o = sideslip("inspect data/real/revs_ferrari250lm_laps1-2.csv -o '" + draft + "'");
-  ASSERT_EQ(o.code, 0) << o.err;
-  std::string printed = o.out;
-  printed.replace(printed.find(draft), draft.size(), "out/revs_draft.json");
-  printed.replace(printed.find(draft), draft.size(), "out/revs_draft.json");
-  EXPECT_EQ(printed, shown);
-}
+// The example of docs/cli.md (`sideslip inspect`) is run and compared by
+// tests/architecture/doc_examples_test.cpp.
 
 }  // namespace

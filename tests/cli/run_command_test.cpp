@@ -225,29 +225,8 @@ TEST_F(RunCommand, BadInputConfigKeysVehicleAndFlags) {
 
 namespace {
 
-// The README's example must be what the tool prints: its table lines are compared with a real run.
-TEST(Readme, ExampleOutputIsTrue) {
-  std::ifstream in(kSourceDir + "/README.md");
-  std::string line, expected;
-  bool in_example = false;
-  while (std::getline(in, line)) {
-    if (line.find("$ ./build/sideslip run tests/data/bicycle_sine_0p025.csv") != std::string::npos) {
-      in_example = true;
-      continue;
-    }
-    if (!in_example) continue;
-    if (line.empty()) break;
-    if (line.rfind("    sideslip: ", 0) == 0) continue;  // the stderr line
-    expected += line.substr(4) + "\n";
-  }
-  ASSERT_FALSE(expected.empty()) << "example not found in README.md";
-  const fs::path out = fs::temp_directory_path() / ("sideslip_readme_" + std::to_string(::getpid()));
-  const std::string command = "cd '" + kSourceDir + "' && '" + kExe +
-                              "' run tests/data/bicycle_sine_0p025.csv >'" + out.string() + "' 2>/dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  EXPECT_EQ(slurp(out), expected);
-  fs::remove(out);
-}
+// The README's example is run and compared by tests/architecture/doc_examples_test.cpp, with every
+// other `$ ` example of the README and docs/.
 
 // Both shipped files sample the same simulation: interpolating the 0.025 s file and decimating the
 // 0.01 s one must give nearly the same errors (noise-free, so only the interpolation error differs).

@@ -1,5 +1,5 @@
-// kMetricColumns is the one list of result columns: every format writes it in its order, and the README's
-// column table and its descriptions of the JSON and CSV outputs name exactly those columns.
+// kMetricColumns is the one list of result columns: every format writes it in its order, and the column
+// table of docs/formats.md and its descriptions of the JSON and CSV outputs name exactly those columns.
 #include "sideslip/eval/metric_columns.hpp"
 
 #include <gtest/gtest.h>
@@ -18,8 +18,9 @@
 namespace sideslip {
 namespace {
 
-std::string readme() {
-  std::ifstream in(std::string(SIDESLIP_SOURCE_DIR) + "/README.md");
+// docs/formats.md, where the results' columns are described.
+std::string formats_page() {
+  std::ifstream in(std::string(SIDESLIP_SOURCE_DIR) + "/docs/formats.md");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
@@ -79,8 +80,8 @@ TEST(MetricColumns, EveryFormatWritesEveryColumnInOrder) {
   EXPECT_EQ(metrics_from_json(metrics_to_json(m)).coverage_95, 0.9);
 }
 
-TEST(MetricColumns, ReadmeTableNamesEveryColumnInOrder) {
-  const std::string text = readme();
+TEST(MetricColumns, FormatsPageTableNamesEveryColumnInOrder) {
+  const std::string text = formats_page();
   const std::size_t at = text.find("Columns of the results, in every format:");
   ASSERT_NE(at, std::string::npos);
   const std::size_t end = text.find("\n\n", text.find("|---|", at));
@@ -97,8 +98,8 @@ TEST(MetricColumns, ReadmeTableNamesEveryColumnInOrder) {
   EXPECT_EQ(named, column_keys());
 }
 
-TEST(MetricColumns, ReadmeJsonAndCsvDescriptionsNameEveryColumn) {
-  const std::string text = readme();
+TEST(MetricColumns, FormatsPageJsonAndCsvDescriptionsNameEveryColumn) {
+  const std::string text = formats_page();
   const std::string csv = paragraph_after(text, "`--format csv` prints the header `");
   std::string expected = "estimator";
   for (const std::string& k : column_keys()) expected += "," + k;

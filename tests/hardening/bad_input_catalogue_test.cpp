@@ -432,7 +432,7 @@ const std::vector<BadInput>& catalogue() {
              "simulate", "--maneuver", "dlc", "--speed-kmh", "fast", "-o", (d / "sim.csv").string()};
        },
        "--speed-kmh"},
-      // --- identify (README section "`sideslip identify`"): nothing written, never a bad vehicle file ---
+      // --- identify (docs/cli.md#sideslip-identify): nothing written, never a bad vehicle file ---
       {"IdentifyNoReference",
        [](const ScratchDir& d) {
          return std::vector<std::string>{

@@ -1,4 +1,4 @@
-// Bad input is rejected with messages that name the key or flag; the CLI exits 2 (README, "`sideslip run`").
+// Bad input is rejected with messages that name the key or flag; the CLI exits 2 (docs/cli.md#sideslip-run).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 

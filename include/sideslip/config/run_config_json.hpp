@@ -1,5 +1,5 @@
 #pragma once
-// The run config JSON (README section "Config") ↔ RunConfig (eval/run_config.hpp). Precedence: built-in
+// The run config JSON (docs/config.md#run-config) ↔ RunConfig (eval/run_config.hpp). Precedence: built-in
 // defaults < config file < command-line flag. run_config_to_json() is what --print-config prints and
 // every result embeds; run_config_from_json() reads it back exactly. A sweep config embeds the same object.
 #include <nlohmann/json.hpp>

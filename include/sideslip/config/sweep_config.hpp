@@ -1,5 +1,5 @@
 #pragma once
-// The config of `sideslip sweep` (README "sideslip sweep"): the cases (maneuver CSV files, or simulator
+// The config of `sideslip sweep` (docs/config.md#sweep-config): the cases (maneuver CSV files, or simulator
 // runs generated in memory), the embedded run config of `sideslip run` (vehicle, base seed, sensors,
 // estimators, metrics, columns; parsed by run_config_from_json), the Monte Carlo seed count, a grid of
 // values to sweep and the layout of the tables. Strict: unknown keys are InputErrors naming the key path.

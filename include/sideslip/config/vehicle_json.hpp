@@ -1,5 +1,5 @@
 #pragma once
-// Vehicle JSON (README section "Config", configs/vehicles/README.md): the estimator parameters at the top
+// Vehicle JSON (docs/config.md#vehicle-files, configs/vehicles/README.md): the estimator parameters at the top
 // level, the simulator's own data under "simulation" (kept as JSON here; sim/ parses it strictly).
 #include <nlohmann/json.hpp>
 #include <string>

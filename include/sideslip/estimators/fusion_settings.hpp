@@ -65,14 +65,14 @@ struct FusionSettings {
   // part moves from 0.268 / 1.330° to 0.271 / 1.427°. Why it matters: a random walk lets b absorb any slow
   // tire-model error, and the innovation of a wrong stiffness, ∝ ay, is slow in a slalom: at 0.02 b
   // followed ay's sign (±0.03 m/s²) and took from k the error k should have learned. The cost: an offset
-  // that drifts at 0.02/√s gives 0.001-0.004° more than 0.02 would (paper scenarios, README).
+  // that drifts at 0.02/√s gives 0.001-0.004° more than 0.02 would (paper scenarios, docs/fusion.md#which-data-set-chose-each-default).
   double bias_random_walk_mps2_sqrt_s = 0.01;
   double initial_scale_std = 0.02;          // P0 of s (tuned; the Big SUV's g k_φ ≈ 0.08 is still found)
   double scale_random_walk_sqrt_s = 0.002;  // σ of ṡ noise, per √s (tuned)
   // In-plane gravity g_y (road bank g sin θ): a force the tires balance, so the accelerometer does not
   // sense it and it enters the kinematics only. Off by default (both 0: g_y stays exactly 0). On a
   // straight it cannot be told from the offset b, so switching it on trades level-road accuracy for
-  // banked-road accuracy (README "Beyond the paper": 0.1 and 0.02 measured there).
+  // banked-road accuracy (docs/fusion.md#in-sample-the-beyond-sweep: 0.1 and 0.02 measured there).
   double initial_road_gravity_std_mps2 = 0.0;         // P0 of g_y
   double road_gravity_random_walk_mps2_sqrt_s = 0.0;  // σ of ġ_y noise, per √s
 

@@ -1,5 +1,5 @@
 #pragma once
-// The settings of one run (README section "Config"): vehicle file, seed, sensors, estimators and their
+// The settings of one run (docs/config.md#run-config): vehicle file, seed, sensors, estimators and their
 // settings, metrics window, column map, offset calibration. Plain data: config/run_config_json.hpp
 // binds it to JSON; eval/run_pipeline.hpp runs it.
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Fitting the two axle cornering stiffnesses of the single-track model to a log with a reference
-// sideslip (README section "`sideslip identify`").
+// sideslip (docs/identification.md).
 //
 // Axle forces from the lateral and yaw balances of the single-track model (models/single_track.hpp;
 // Rajamani, Vehicle Dynamics and Control, 2nd ed., section 2.3, before the small-angle step; the front
@@ -25,7 +25,7 @@ namespace sideslip {
 struct StiffnessIdentificationSettings {
   // Linear range: |ay| < fraction × peak |ay| of the window. 0.4: on a log driven to the limit the peak
   // |ay| is near µ g, and up to 40 % of the friction a Magic Formula tyre's secant stiffness stays within
-  // a few percent of its slope at zero slip (README section "`sideslip identify`": the measured bias).
+  // a few percent of its slope at zero slip (docs/identification.md#how-far-off-it-is: the measured bias).
   double linear_ay_fraction = 0.4;
   // Below this speed the slip angles atan(…/vx) amplify the errors of vy and r (and estimators stop).
   double min_speed_mps = 5.0;
@@ -33,7 +33,7 @@ struct StiffnessIdentificationSettings {
   std::size_t min_samples = 100;
   // A fit below this R² (either axle) is an error: the linear tyre explains less than half of the axle
   // force about the origin, the stiffness would be the noise's more than the tyre's. A reference that
-  // does not belong to the log gives R² near 0; measured laps 0.7, simulated logs above 0.99 (README).
+  // does not belong to the log gives R² near 0; measured laps 0.7, simulated logs above 0.99 (docs/identification.md).
   double min_r_squared = 0.5;
   // Half width of the derivative window of ṙ, in seconds (rounded to whole samples, at least one): the
   // smoothing biases ṙ (−0.57 % on the stiffness at 0.1 s, −0.05 % at 0.03 s on the exact linear

@@ -1,5 +1,5 @@
 #pragma once
-// What a run is scored against, before anything is read (README "Config" and "`sideslip sweep`"): a log
+// What a run is scored against, before anything is read (docs/config.md#run-config, docs/config.md#sweep-config): a log
 // file read through a column map within the input limits, or a maneuver for the reference simulator.
 // Plain data, built from the CLI's flags (run, identify, simulate) or a sweep case (config/sweep_config);
 // truth/truth_source.hpp validates and loads one.

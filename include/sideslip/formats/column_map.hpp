@@ -1,6 +1,6 @@
 #pragma once
 // Which column of a maneuver file holds which signal, and in which unit. The default is CarSim's
-// export (README section "Maneuver CSV"); a config's "columns" block maps other logs (VBOX, CAN).
+// export (docs/formats.md#maneuver-csv); a config's "columns" block maps other logs (VBOX, CAN).
 #include <array>
 #include <cstddef>
 #include <map>
@@ -50,8 +50,8 @@ struct Unit {
   double to_si;  // SI value = file value × to_si
 };
 
-// A unit by its name (ASCII case-insensitive, one pair of [] or () ignored; the spellings of README
-// "Maneuver CSV": `s`, `ms`, `km/h`, `kph`, `mph`, `m/s²`, `°`, `°/s`, `rpm`, …), or nullopt.
+// A unit by its name (ASCII case-insensitive, one pair of [] or () ignored; the spellings of
+// docs/formats.md#the-column-map: `s`, `ms`, `km/h`, `kph`, `mph`, `m/s²`, `°`, `°/s`, `rpm`, …), or nullopt.
 std::optional<Unit> find_unit(std::string_view name);
 // Whether two units measure the same quantity with the same factor (`kph` and `km/h`).
 bool same_unit(const Unit& a, const Unit& b);

@@ -2,7 +2,7 @@
 // Where an input named by a relative path is found: the current directory first, then the shipped
 // data of an installed tool (configs/, data/ under share/sideslip), so that the built-in defaults
 // (configs/vehicles/big_suv.json, configs/maneuvers/<name>.json) and the shipped configs and
-// maneuvers work from any directory (README "Install").
+// maneuvers work from any directory (docs/cli.md#paths-where-inputs-are-found).
 #include <cstdint>
 #include <string>
 #include <vector>

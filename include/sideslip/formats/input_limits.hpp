@@ -1,5 +1,5 @@
 #pragma once
-// What a maneuver log may be (run config block "input", README section "Config"): its size cap and
+// What a maneuver log may be (run config block "input", docs/config.md#run-config): its size cap and
 // how long a hole in its time column may be before the reader refuses to bridge it.
 #include <cstdint>
 

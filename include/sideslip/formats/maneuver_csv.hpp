@@ -1,5 +1,5 @@
 #pragma once
-// Reading maneuver files (README section "Maneuver CSV"): CarSim-style CSV → ManeuverTable (file
+// Reading maneuver files (docs/formats.md#maneuver-csv): CarSim-style CSV → ManeuverTable (file
 // units, every error with file:line:column); a VBOX .vbo log likewise (formats/vbo_reader.hpp); then
 // → Trace (SI units, converted once at the edge: formats/trace_from_table.hpp).
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// ManeuverTable → CarSim-style CSV text (README section "Maneuver CSV"): one header line of names, ", "
+// ManeuverTable → CarSim-style CSV text (docs/formats.md#maneuver-csv): one header line of names, ", "
 // separators, one row per sample; a units row only when the table has units. Numbers are printed with
 // a fixed number of decimals per column (by name, CarSim units), chosen so that the kinematic identities
 // ay = v̇y + r vx, ax = v̇x − r vy hold on the printed values to ~1e-3 m/s² (tests/sim). Formatting

@@ -6,7 +6,7 @@
 
 namespace sideslip {
 
-// The size caps of the inputs (README "Performance and robustness", docs/hardening.md): a JSON
+// The size caps of the inputs (docs/config.md#run-config, docs/hardening.md): a JSON
 // file (run config, sweep config, vehicle, maneuver, shard) holds at most 16 MiB; a maneuver log
 // at most 2 GiB unless the run config's "input.max_log_mib" says otherwise.
 inline constexpr std::uint64_t kMaxJsonFileBytes = std::uint64_t{16} << 20;

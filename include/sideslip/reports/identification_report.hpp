@@ -3,7 +3,7 @@
 // its 95 % confidence interval, R², the residual RMS, and the samples used. The interval is
 //   Cα ± t_{0.975, n−1} · se(Cα)   (Student t, n the samples used),
 // which treats the residuals as independent: samples of a log at 100 Hz are not, so the interval is a
-// lower bound on the real uncertainty (README section "`sideslip identify`").
+// lower bound on the real uncertainty (docs/identification.md).
 #include <nlohmann/json.hpp>
 #include <string>
 

@@ -2,7 +2,7 @@
 // Runs a maneuver on the reference vehicle: fixed-step RK4 of the vehicle model (default 1 ms), the
 // driver and speed controller at a lower rate (default 100 Hz, zero-order hold in between), and a
 // CarSim-style table sampled every output step (default 0.01 s) in CarSim units (km/h, g, deg, deg/s,
-// rpm; ISO 8855 signs, README section "Maneuver CSV").
+// rpm; ISO 8855 signs, docs/formats.md#units).
 #include <optional>
 #include <string>
 #include <vector>
