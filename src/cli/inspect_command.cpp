@@ -1,6 +1,6 @@
-// `sideslip inspect LOG [--config C.json] [-o DRAFT.json]`: what the tool makes of a log (docs/cli.md#sideslip-inspect)
-//: its columns, its time base, the column map that would be used and what it
-// lacks, guesses for the rest (signal_guesses.hpp), and a draft "columns" block to edit.
+// `sideslip inspect LOG [--config C.json] [-o DRAFT.json]`: what the tool makes of a log
+// (docs/cli.md#sideslip-inspect): its columns, its time base, the column map that would be used and what
+// it lacks, guesses for the rest (signal_guesses.hpp), and a draft "columns" block to edit.
 #include <fmt/format.h>
 
 #include <algorithm>

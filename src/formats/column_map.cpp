@@ -13,8 +13,8 @@ namespace sideslip {
 namespace {
 
 // Canonical name first; aliases map to the same unit. Factors from units.hpp (SI inside). The
-// spellings are the ones loggers and spreadsheets write (docs/formats.md#the-column-map lists them): ASCII and
-// the Unicode forms with '°', '²' and 'µ'; matching ignores ASCII case and one pair of brackets.
+// spellings are the ones loggers and spreadsheets write (docs/formats.md#the-column-map lists them):
+// ASCII and the Unicode forms with '°', '²' and 'µ'; matching ignores ASCII case and one pair of brackets.
 struct UnitEntry {
   std::string_view spelling;
   Unit unit;

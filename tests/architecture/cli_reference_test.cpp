@@ -94,9 +94,10 @@ TEST(CliReference, ReadsFlagNamesFromHelpLinesAndTableCells) {
   EXPECT_EQ(names_of("-o,--output TEXT REQUIRED   output CSV"), (Flags{"-o", "--output"}));
   EXPECT_EQ(names_of("--from S"), (Flags{"--from"}));
   EXPECT_EQ(names_of("FILE"), Flags{});
-  EXPECT_EQ(flags_in_help("Usage: x\n\nOptions:\n  -h,--help  Print\n  --seed UINT  Seed\n"
-                          "                              continued\n  --trace TEXT\n\nSubcommands:\n  --not\n"),
-            (Flags{"--seed", "--trace"}));
+  EXPECT_EQ(
+      flags_in_help("Usage: x\n\nOptions:\n  -h,--help  Print\n  --seed UINT  Seed\n"
+                    "                              continued\n  --trace TEXT\n\nSubcommands:\n  --not\n"),
+      (Flags{"--seed", "--trace"}));
 }
 
 TEST(CliReference, TheCliPageListsEveryFlagOfEveryCommandAndNoOther) {

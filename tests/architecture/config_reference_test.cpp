@@ -171,7 +171,8 @@ TEST(ConfigReference, TheConfigPageListsNoKeyOfAGeneratedSection) {
   const auto links_here = [](const std::string& line) {
     return line.find("](config_reference.md") != std::string::npos;
   };
-  EXPECT_TRUE(std::any_of(readme.begin(), readme.end(), links_here)) << "docs/config.md does not link " << kPage;
+  EXPECT_TRUE(std::any_of(readme.begin(), readme.end(), links_here))
+      << "docs/config.md does not link " << kPage;
   for_each_section([&](std::string_view section, std::string_view, auto table, const auto&) {
     for (const auto& field : table) {
       const std::string key = fmt::format("`{}.{}`", section, field.key);

@@ -155,7 +155,8 @@ TEST(DocExamples, EveryExamplePrintsWhatItsPageShows) {
     populate(scratch.path());
     const fs::path out = scratch / ".stdout", err = scratch / ".stderr";
     for (const Example& e : examples) {
-      const std::string where = relative_name(page, kRoot) + ":" + std::to_string(e.line) + ": $ " + e.command;
+      const std::string where =
+          relative_name(page, kRoot) + ":" + std::to_string(e.line) + ": $ " + e.command;
       const std::string shell = "cd '" + scratch.path().string() + "' && (" + e.command + ") >'" +
                                 out.string() + "' 2>'" + err.string() + "' </dev/null";
       std::system(shell.c_str());  // the exit code is not shown: an error example exits 2

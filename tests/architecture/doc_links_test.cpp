@@ -140,8 +140,8 @@ std::vector<std::string> broken_citations_under(const fs::path& root) {
     const std::vector<std::string> lines = split_lines(text);
     for (std::size_t k = 0; k < lines.size(); ++k) {
       const std::string where = relative_name(file, root) + ":" + std::to_string(k + 1) + ": ";
-      for (auto m = std::sregex_iterator(lines[k].begin(), lines[k].end(), cited); m != std::sregex_iterator();
-           ++m) {
+      for (auto m = std::sregex_iterator(lines[k].begin(), lines[k].end(), cited);
+           m != std::sregex_iterator(); ++m) {
         const std::string target = (*m)[1].str() + "#" + (*m)[2].str();
         const std::string reason = broken_link_reason(root, root / "CITING", target, anchors_of);
         if (!reason.empty()) broken.push_back(where + "cites '" + target + "': " + reason);

@@ -39,8 +39,8 @@ sideslip::sim::SimulationResult simulator_page_example() {
 
 // The lines between "// docs/simulator.md snippet: NAME" and "// end" in this file, unindented.
 std::vector<std::string> snippet(const std::string& name) {
-  const std::vector<std::string> lines =
-      sideslip::architecture::split_lines(sideslip::architecture::read_text(kRoot / "tests/architecture/doc_snippets_test.cpp"));
+  const std::vector<std::string> lines = sideslip::architecture::split_lines(
+      sideslip::architecture::read_text(kRoot / "tests/architecture/doc_snippets_test.cpp"));
   std::vector<std::string> found;
   bool inside = false;
   for (const std::string& line : lines) {
@@ -61,9 +61,11 @@ std::vector<std::string> page_block() {
   const std::vector<std::string> lines =
       sideslip::architecture::split_lines(sideslip::architecture::read_text(kRoot / "docs/simulator.md"));
   std::vector<std::string> block;
-  auto it = std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l.starts_with("Library use"); });
+  auto it = std::find_if(lines.begin(), lines.end(),
+                         [](const std::string& l) { return l.starts_with("Library use"); });
   while (it != lines.end() && !it->starts_with("    ")) ++it;
-  for (; it != lines.end() && (it->starts_with("    ") || it->empty()); ++it) block.push_back(it->empty() ? "" : it->substr(4));
+  for (; it != lines.end() && (it->starts_with("    ") || it->empty()); ++it)
+    block.push_back(it->empty() ? "" : it->substr(4));
   while (!block.empty() && block.back().empty()) block.pop_back();
   return block;
 }

@@ -134,7 +134,8 @@ TEST_F(EstimateOnlyRun, TraceHasTheSameEstimatesAndEmptyTruthColumns) {
 }
 
 TEST_F(EstimateOnlyRun, ShippedConfigIsTheVboMapWithoutReference) {
-  // configs/examples/vbo_estimate_only.json (the README's example) is vbo.json with beta disabled.
+  // configs/examples/vbo_estimate_only.json (the example of
+  // docs/formats.md#logs-without-a-reference-estimate-only-runs) is vbo.json with beta disabled.
   auto expected = nlohmann::json::parse(slurp(kSourceDir + "/configs/examples/vbo.json"));
   expected["columns"]["beta"] = {{"column", ""}};
   EXPECT_EQ(nlohmann::json::parse(slurp(kSourceDir + "/configs/examples/vbo_estimate_only.json")), expected);

@@ -1,5 +1,6 @@
 #pragma once
-// The physically possible span of a number in a vehicle file (docs/config.md#vehicle-files, configs/vehicles/README.md):
+// The physically possible span of a number in a vehicle file (docs/config.md#vehicle-files,
+// configs/vehicles/README.md):
 // wide enough for a 50 kg microcar and a 100 t road train, so that it rejects only typos and overflows
 // (1e300, 1e-300) before they reach a model as an infinite load or a division by almost zero. The
 // top-level keys (vehicle_json.cpp) and the simulator's section (sim_vehicle_json.cpp) each keep a

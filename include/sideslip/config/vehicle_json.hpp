@@ -1,6 +1,6 @@
 #pragma once
-// Vehicle JSON (docs/config.md#vehicle-files, configs/vehicles/README.md): the estimator parameters at the top
-// level, the simulator's own data under "simulation" (kept as JSON here; sim/ parses it strictly).
+// Vehicle JSON (docs/config.md#vehicle-files, configs/vehicles/README.md): the estimator parameters at
+// the top level, the simulator's own data under "simulation" (kept as JSON here; sim/ parses it strictly).
 #include <nlohmann/json.hpp>
 #include <string>
 

@@ -65,7 +65,8 @@ struct FusionSettings {
   // part moves from 0.268 / 1.330° to 0.271 / 1.427°. Why it matters: a random walk lets b absorb any slow
   // tire-model error, and the innovation of a wrong stiffness, ∝ ay, is slow in a slalom: at 0.02 b
   // followed ay's sign (±0.03 m/s²) and took from k the error k should have learned. The cost: an offset
-  // that drifts at 0.02/√s gives 0.001-0.004° more than 0.02 would (paper scenarios, docs/fusion.md#which-data-set-chose-each-default).
+  // that drifts at 0.02/√s gives 0.001-0.004° more than 0.02 would (paper scenarios,
+  // docs/fusion.md#which-data-set-chose-each-default).
   double bias_random_walk_mps2_sqrt_s = 0.01;
   double initial_scale_std = 0.02;          // P0 of s (tuned; the Big SUV's g k_φ ≈ 0.08 is still found)
   double scale_random_walk_sqrt_s = 0.002;  // σ of ṡ noise, per √s (tuned)

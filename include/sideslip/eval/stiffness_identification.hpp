@@ -33,7 +33,8 @@ struct StiffnessIdentificationSettings {
   std::size_t min_samples = 100;
   // A fit below this R² (either axle) is an error: the linear tyre explains less than half of the axle
   // force about the origin, the stiffness would be the noise's more than the tyre's. A reference that
-  // does not belong to the log gives R² near 0; measured laps 0.7, simulated logs above 0.99 (docs/identification.md).
+  // does not belong to the log gives R² near 0; measured laps 0.7, simulated logs above 0.99
+  // (docs/identification.md).
   double min_r_squared = 0.5;
   // Half width of the derivative window of ṙ, in seconds (rounded to whole samples, at least one): the
   // smoothing biases ṙ (−0.57 % on the stiffness at 0.1 s, −0.05 % at 0.03 s on the exact linear

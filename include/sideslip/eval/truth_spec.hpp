@@ -1,6 +1,7 @@
 #pragma once
-// What a run is scored against, before anything is read (docs/config.md#run-config, docs/config.md#sweep-config): a log
-// file read through a column map within the input limits, or a maneuver for the reference simulator.
+// What a run is scored against, before anything is read (docs/config.md#run-config,
+// docs/config.md#sweep-config): a log file read through a column map within the input limits, or a
+// maneuver for the reference simulator.
 // Plain data, built from the CLI's flags (run, identify, simulate) or a sweep case (config/sweep_config);
 // truth/truth_source.hpp validates and loads one.
 #include <nlohmann/json.hpp>

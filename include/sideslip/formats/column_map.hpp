@@ -51,7 +51,8 @@ struct Unit {
 };
 
 // A unit by its name (ASCII case-insensitive, one pair of [] or () ignored; the spellings of
-// docs/formats.md#the-column-map: `s`, `ms`, `km/h`, `kph`, `mph`, `m/s²`, `°`, `°/s`, `rpm`, …), or nullopt.
+// docs/formats.md#the-column-map: `s`, `ms`, `km/h`, `kph`, `mph`, `m/s²`, `°`, `°/s`, `rpm`, …), or
+// nullopt.
 std::optional<Unit> find_unit(std::string_view name);
 // Whether two units measure the same quantity with the same factor (`kph` and `km/h`).
 bool same_unit(const Unit& a, const Unit& b);
