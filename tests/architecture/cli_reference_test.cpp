@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "architecture/cli_help.hpp"
 #include "architecture/repository_files.hpp"
-#include "support/cli_runner.hpp"
 
 namespace sideslip::architecture {
 namespace {
@@ -18,12 +18,7 @@ using Flags = std::set<std::string>;
 
 const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
 
-std::string help_of(const std::string& args) {
-  testing::ScratchDir scratch("cli_reference");
-  const testing::Outcome o = testing::run_sideslip_shell(args + " --help", scratch.path());
-  EXPECT_EQ(o.code, 0) << args << ": " << o.err;
-  return o.out;
-}
+std::string help_of(const std::string& command) { return sideslip_stdout(command + " --help"); }
 
 // The names of a "-o,--output TEXT" cell: every comma-separated word of its first word.
 Flags names_of(const std::string& spec) {
@@ -57,22 +52,6 @@ Flags flags_in_help(const std::string& help) {
   return flags;
 }
 
-// The subcommands `sideslip --help` lists.
-std::vector<std::string> subcommands() {
-  std::vector<std::string> names;
-  bool listing = false;
-  for (const std::string& line : split_lines(help_of(""))) {
-    if (line == "Subcommands:") {
-      listing = true;
-    } else if (listing && line.starts_with("  ") && line.find_first_not_of(' ') == 2) {
-      names.push_back(line.substr(2, line.find(' ', 2) - 2));
-    } else if (listing && line.empty()) {
-      break;
-    }
-  }
-  return names;
-}
-
 // The flags in the first cells of the tables of the section "## `sideslip COMMAND`" of docs/cli.md.
 Flags flags_in_page(const std::string& command) {
   const std::vector<std::string> lines = split_lines(read_text(kRoot / "docs/cli.md"));
@@ -101,7 +80,7 @@ TEST(CliReference, ReadsFlagNamesFromHelpLinesAndTableCells) {
 }
 
 TEST(CliReference, TheCliPageListsEveryFlagOfEveryCommandAndNoOther) {
-  const std::vector<std::string> commands = subcommands();
+  const std::vector<std::string> commands = registered_subcommands();
   ASSERT_GE(commands.size(), 6u);
   for (const std::string& command : commands)
     EXPECT_EQ(flags_in_page(command), flags_in_help(help_of(command)))

@@ -1,8 +1,10 @@
-// The docs against the code they describe (issue 24): each list a reader finds in the README or docs is
-// compared with the one the program uses, so that a column, command, maneuver or fuzz target added in
-// one place and not the other fails here, naming both lists.
+// The docs against the code they describe (issues 24, 25): each list a reader finds in the README or docs
+// is compared with the one the program uses, so that a column, signal, command, maneuver or fuzz target
+// added in one place and not the other fails here, naming both lists; the README's headline tables are
+// held to the goldens the suite regenerates.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -10,10 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "architecture/cli_help.hpp"
 #include "architecture/repository_files.hpp"
 #include "sideslip/eval/result_json.hpp"
+#include "sideslip/formats/column_map.hpp"
 #include "sideslip/reports/run_report.hpp"
-#include "support/cli_runner.hpp"
 
 namespace sideslip::architecture {
 namespace {
@@ -60,13 +63,6 @@ Names split_words(const std::string& text, char separator = ' ') {
   return words;
 }
 
-std::string sideslip_stdout(const std::string& args) {
-  testing::ScratchDir scratch("docs_drift");
-  const testing::Outcome o = testing::run_sideslip_shell(args, scratch.path());
-  EXPECT_EQ(o.code, 0) << args << ": " << o.err;
-  return o.out;
-}
-
 // --- results: the CSV header, the JSON record, the column table of docs/formats.md ---
 
 // The writer's header: the first line of a results CSV.
@@ -100,23 +96,108 @@ TEST(DocsDrift, TheFormatsPageExplainsEveryResultColumn) {
   EXPECT_EQ(explained, columns);
 }
 
-// --- the subcommands: the CLI's registration, the README, the completion script ---
+// --- the maneuver CSV's signals: the default column map against the table of docs/formats.md ---
 
-// The subcommands `sideslip --help` lists (CLI11 prints what main() registered).
-Names registered_commands() {
-  const std::string help = sideslip_stdout("--help");
-  Names commands;
-  bool listing = false;
-  for (const std::string& line : split_lines(help)) {
-    if (line == "Subcommands:") {
-      listing = true;
-    } else if (listing && line.starts_with("  ") && line.find_first_not_of(' ') == 2) {
-      commands.insert(line.substr(2, line.find(' ', 2) - 2));
-    } else if (listing && line.empty()) {
-      break;
+TEST(DocsDrift, TheFormatsPageListsEverySignalWithCarSimsColumnAndUnit) {
+  const std::string table = between(formats_page(), "| signal (config key) | CarSim column | unit |", "\n\n");
+  std::map<std::string, std::pair<std::string, std::string>> listed;  // key → (column, unit)
+  static const std::regex code_span("`(\\w+)`");
+  for (const std::string& line : split_lines(table)) {
+    if (!line.starts_with("| `")) continue;
+    std::vector<std::string> cells;
+    std::istringstream in(line.substr(1));
+    for (std::string cell; std::getline(in, cell, '|');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 3u) << line;
+    std::vector<std::string> keys, columns;
+    for (auto [cell, out] : {std::pair{&cells[0], &keys}, std::pair{&cells[1], &columns}})
+      for (auto m = std::sregex_iterator(cell->begin(), cell->end(), code_span); m != std::sregex_iterator();
+           ++m)
+        out->push_back((*m)[1].str());
+    ASSERT_EQ(keys.size(), columns.size()) << line;
+    std::istringstream unit_cell(cells[2]);
+    std::string unit;
+    unit_cell >> unit;
+    for (std::size_t i = 0; i < keys.size(); ++i) listed[keys[i]] = {columns[i], unit};
+  }
+  std::map<std::string, std::pair<std::string, std::string>> defaults;
+  const ColumnMap carsim = carsim_column_map();
+  for (std::size_t i = 0; i < kSignalCount; ++i) {
+    const auto s = static_cast<Signal>(i);
+    defaults[std::string(signal_key(s))] = {carsim[s].column, std::string(default_unit(s))};
+  }
+  EXPECT_EQ(listed, defaults);
+}
+
+// --- the README's headline results: the figures of the committed goldens the test suite regenerates ---
+
+// The cells of the first table row at or after `from` that starts with `row` ("| DLC |"), without the
+// spaces and bold marks the README sets them with.
+std::vector<std::string> row_cells(const std::string& text, const std::string& row, std::size_t from = 0) {
+  const std::size_t at = text.find("\n" + row, from);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no table row " << row;
+    return {};
+  }
+  const std::string line = text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+  std::vector<std::string> cells;
+  std::istringstream in(line.substr(1));
+  for (std::string cell; std::getline(in, cell, '|');) {
+    std::erase(cell, ' ');
+    std::erase(cell, '*');
+    cells.push_back(cell);
+  }
+  return cells;
+}
+
+TEST(DocsDrift, TheReadmesPaperTableIsTheGoldenPaperTables) {
+  const std::string golden = read_text(kRoot / "tests/golden/paper_tables.md");
+  const std::string readme_text = readme();
+  const std::vector<std::pair<std::string, std::string>> rows = {
+      {"| high µ DLC 80 |", "| DLC |"},  {"| high µ slalom 90 |", "| slalom |"},
+      {"| low µ DLC 60 |", "| DLC |"},   {"| low µ slalom 50 |", "| slalom |"},
+      {"| split µ DLC 65 |", "| DLC |"}, {"| split µ slalom 55 |", "| slalom |"}};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::size_t table = golden.find("### Table " + std::to_string(i / 2 + 1));
+    ASSERT_NE(table, std::string::npos);
+    const std::vector<std::string> shown = row_cells(readme_text, rows[i].first);
+    const std::vector<std::string> ours = row_cells(golden, rows[i].second, table);
+    const std::vector<std::string> paper = row_cells(golden, "| paper " + rows[i].second.substr(2), table);
+    ASSERT_EQ(shown.size(), 7u) << rows[i].first;
+    ASSERT_GE(ours.size(), 7u);
+    ASSERT_GE(paper.size(), 7u);
+    // README: label, then ours and the paper's mean per estimator; goldens: label, then max, mean.
+    for (std::size_t e = 0; e < 3; ++e) {
+      EXPECT_EQ(shown[1 + 2 * e], ours[2 + 2 * e]) << rows[i].first;
+      EXPECT_EQ(shown[2 + 2 * e], paper[2 + 2 * e]) << rows[i].first;
     }
   }
-  return commands;
+}
+
+TEST(DocsDrift, TheReadmesMeasuredTableIsTheGoldenRealTables) {
+  const std::string golden = read_text(kRoot / "tests/golden/real_tables.md");
+  const std::vector<std::pair<std::string, std::string>> rows = {
+      {"| the source's stiffnesses |", "### Evaluation part (t >= 278.5 s), signals as measured\n"},
+      {"| stiffnesses identified on the calibration part |",
+       "### Evaluation part (t >= 278.5 s), signals as measured, stiffnesses identified on the calibration "
+       "part\n"}};
+  for (const auto& [readme_row, section] : rows) {
+    const std::size_t at = golden.find(section);
+    ASSERT_NE(at, std::string::npos) << section;
+    const std::vector<std::string> shown = row_cells(readme(), readme_row);
+    const std::vector<std::string> golden_row = row_cells(golden, "| laps", at);
+    ASSERT_EQ(shown.size(), 5u) << readme_row;
+    ASSERT_GE(golden_row.size(), 9u);
+    // README: "mean / max" per estimator (aoki, fw, ekf, fusion); goldens: max, mean per estimator.
+    for (std::size_t e = 0; e < 4; ++e)
+      EXPECT_EQ(shown[1 + e], golden_row[2 + 2 * e] + "/" + golden_row[1 + 2 * e]) << readme_row;
+  }
+}
+
+// --- the subcommands: the CLI's registration, the README, the completion script ---
+
+Names registered_commands() {
+  const std::vector<std::string> listed = registered_subcommands();
+  return Names(listed.begin(), listed.end());
 }
 
 TEST(DocsDrift, TheReadmeCommandsLineNamesEverySubcommand) {
