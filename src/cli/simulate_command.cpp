@@ -14,7 +14,11 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "member_flag.hpp"
+#include "sideslip/config/run_config_json.hpp"
+#include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/eval/replay_validation.hpp"
+#include "sideslip/reports/replay_report.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/maneuver_csv_writer.hpp"
@@ -42,9 +46,84 @@ struct SimulateArgs {
   bool stiffness_friction_exponent_given = false;
   bool accelerometer_rotation_terms = false;
   std::string output;
+  // --replay LOG (docs/validation.md): the log drives the simulator; no maneuver, no speed.
+  std::string replay;
+  std::optional<std::string> config;   // the run config whose column map and input limits read the log
+  std::optional<double> from_s, to_s;  // the window of the log replayed
+  std::string format = "table";
+  bool vehicle_given = false, maneuver_given = false, speed_given = false, maneuver_config_given = false;
 };
 
+// The flags that belong to one mode only: the one given in the other mode is named.
+void check_mode_flags(const SimulateArgs& args) {
+  const bool replaying = !args.replay.empty();
+  const auto refuse = [&](bool given, const char* flag) {
+    if (!given) return;
+    throw UsageError(replaying ? fmt::format("{}: does not apply to --replay (the log steers and sets the speed)", flag)
+                               : fmt::format("{}: only with --replay LOG", flag));
+  };
+  if (replaying) {
+    refuse(args.maneuver_given, "--maneuver");
+    refuse(args.speed_given, "--speed-kmh");
+    refuse(args.maneuver_config_given, "--maneuver-config");
+    refuse(args.mu_left_given, "--mu-left");
+    refuse(args.mu_right_given, "--mu-right");
+    if (args.mu == "split")
+      throw UsageError("--mu: split does not apply to --replay (left and right of a course the log does not have)");
+    return;
+  }
+  refuse(args.config.has_value(), "--config");
+  refuse(args.from_s.has_value(), "--from");
+  refuse(args.to_s.has_value(), "--to");
+  refuse(args.format != "table", "--format");
+  if (!args.maneuver_given) throw UsageError("--maneuver is required (see --help)");
+  if (!args.speed_given) throw UsageError("--speed-kmh is required (see --help)");
+}
+
+// `simulate --replay LOG`: the log's steering and speed drive the simulator open loop from the log's
+// first state; the simulated trace goes to -o, the validation report to stdout.
+void run_replay(const SimulateArgs& args) {
+  RunConfig config;
+  const std::string config_path = args.config ? require_input_file(*args.config, "run config") : std::string();
+  if (args.config) config = load_run_config(config_path);
+  ReplayRequest request;
+  request.log = log_file_spec(require_input_file(args.replay, "log"), config);
+  request.vehicle = require_input_file(args.vehicle_given ? args.vehicle : config.vehicle_path, "vehicle file");
+  request.window = config.window;
+  if (args.from_s) request.window.start_s = *args.from_s;
+  if (args.to_s) request.window.end_s = *args.to_s;
+  request.window_what = args.from_s || args.to_s ? "--from/--to" : "key 'window'";
+  request.surface = sim::surface_from_name(args.mu, "--mu");
+  request.output_step_s = args.output_step_s;
+  request.integration_step_s = args.integration_step_s;
+  request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
+  if (args.stiffness_friction_exponent_given) request.stiffness_friction_exponent = args.stiffness_friction_exponent;
+  std::vector<std::string> inputs = {request.log.path, request.vehicle};
+  if (args.config) inputs.push_back(config_path);
+  check_output_targets(std::vector<std::string>{args.output}, inputs);
+
+  const SimulationNames names;
+  const ReplayedTruth replayed = replay(request, names);
+  write_file_atomically(args.output, format_maneuver_csv(replayed.simulated.result.table), inputs);
+  const ReplayOutcome outcome = replay_outcome(replayed);
+  ReplayComparison comparison;
+  if (outcome.status == "completed")
+    comparison = compare_replay(simulated_trace(replayed.simulated, load_vehicle_file(request.vehicle).params),
+                                replayed.measured);
+  print_result(args.format == "json" ? format_replay_json(request.log.path, replayed, comparison)
+                                     : format_replay_table(request.log.path, replayed, comparison));
+  if (outcome.status != "completed")
+    throw InputError(fmt::format("{}: the replay {} at {:.3f} s (not scored); {} holds the run up to there",
+                                 request.log.path, outcome.status == "spun_out" ? "spun out" : "diverged",
+                                 outcome.at_s, args.output));
+}
+
 void run_simulate(const SimulateArgs& args) {
+  check_mode_flags(args);
+  if (!args.replay.empty()) {
+    run_replay(args);
+    return;
+  }
   if (!(args.speed_kmh > 0.0 && args.speed_kmh <= 300.0)) {
     throw InputError(fmt::format("--speed-kmh: {} is not in (0, 300]", args.speed_kmh));
   }
@@ -140,7 +219,6 @@ void add_simulate_command(CLI::App& app) {
                   "dlc | slalom | constant_steer[_mild|_limit] | sine_steer[_mild|_limit|_limit_low_mu] | "
                   "straight_bank "
                   "(configs/maneuvers/<name>.json)")
-      ->required()
       ->check(one_of("--maneuver", {"dlc", "slalom", "constant_steer", "constant_steer_mild",
                                     "constant_steer_limit", "sine_steer", "sine_steer_mild",
                                     "sine_steer_limit", "sine_steer_limit_low_mu", "straight_bank"}));
@@ -151,11 +229,13 @@ void add_simulate_command(CLI::App& app) {
       cmd->add_option("--mu-left", args->mu_left, "friction left of the path (overrides --mu)");
   CLI::Option* right =
       cmd->add_option("--mu-right", args->mu_right, "friction right of the path (overrides --mu)");
-  cmd->add_option("--speed-kmh", args->speed_kmh, "entry speed (km/h), held by the speed controller")
-      ->required();
-  cmd->add_option("--vehicle", args->vehicle, "vehicle JSON with a simulation section")
-      ->capture_default_str();
-  cmd->add_option("--maneuver-config", args->maneuver_config,
+  CLI::Option* speed =
+      cmd->add_option("--speed-kmh", args->speed_kmh, "entry speed (km/h), held by the speed controller");
+  CLI::Option* vehicle = cmd->add_option("--vehicle", args->vehicle,
+                                         "vehicle JSON with a simulation section (--replay: default the "
+                                         "run config's vehicle)")
+                              ->capture_default_str();
+  CLI::Option* maneuver_config = cmd->add_option("--maneuver-config", args->maneuver_config,
                   "maneuver JSON (default configs/maneuvers/<maneuver>.json)");
   cmd->add_option("--output-step-s", args->output_step_s, "output sample step (s)")->capture_default_str();
   cmd->add_option("--integration-step-s", args->integration_step_s, "RK4 step (s), at most 0.001")
@@ -165,8 +245,21 @@ void add_simulate_command(CLI::App& app) {
       "p in [0, 1]: slip stiffnesses scale by (mu/mu_ref)^p (default: the vehicle file's, 0 if absent)");
   cmd->add_flag("--accelerometer-rotation-terms", args->accelerometer_rotation_terms,
                 "add the roll/pitch angular-acceleration terms (-h' roll'', +hp pitch'') to Ay_SM, Ax_SM");
+  cmd->add_option("--replay", args->replay,
+                  "replay this log open loop: its road-wheel angle steers, its speed is the target "
+                  "(docs/validation.md); prints the validation report");
+  cmd->add_option("--config", args->config, "--replay: run config whose column map reads the log");
+  cmd->add_option("--from", args->from_s, "--replay: start of the replayed window (log time, s)");
+  cmd->add_option("--to", args->to_s, "--replay: end of the replayed window (log time, s)");
+  cmd->add_option("--format", args->format, "--replay: report as table (default) or json")
+      ->check(one_of("--format", {"table", "json"}));
   cmd->add_option("-o,--output", args->output, "output CSV")->required();
-  cmd->callback([args, left, right, exponent]() {
+  CLI::Option* maneuver = cmd->get_option("--maneuver");
+  cmd->callback([args, left, right, exponent, vehicle, maneuver, speed, maneuver_config]() {
+    args->vehicle_given = vehicle->count() > 0;
+    args->maneuver_given = maneuver->count() > 0;
+    args->speed_given = speed->count() > 0;
+    args->maneuver_config_given = maneuver_config->count() > 0;
     args->mu_left_given = left->count() > 0;
     args->mu_right_given = right->count() > 0;
     args->stiffness_friction_exponent_given = exponent->count() > 0;

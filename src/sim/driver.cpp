@@ -74,13 +74,15 @@ double PreviewDriver::follow(double steering_wheel_rad, double command_rad, doub
 SpeedController::SpeedController(const SpeedControllerParams& params, const VehicleModel& model)
     : params_(params), model_(model) {}
 
-void SpeedController::update(double target_speed_mps, double speed_mps, double dt_s, VehicleInputs& inputs) {
+void SpeedController::update(double target_speed_mps, double speed_mps, double dt_s, VehicleInputs& inputs,
+                             double target_acceleration_mps2) {
   const SimVehicle& v = model_.vehicle();
   const double error = target_speed_mps - speed_mps;
   const double mass = model_.equivalent_mass_kg();
   double force =
       mass * (params_.proportional_gain_per_s * error + params_.integral_gain_per_s2 * integral_m_) +
       model_.resistance_force_n(speed_mps);
+  if (target_acceleration_mps2 != 0.0) force += mass * target_acceleration_mps2;  // held speeds: untouched
   const double torque = force * v.nominal.wheel_radius_m;
   const double max_drive = std::min(
       v.max_drive_torque_nm, v.max_drive_power_w * v.nominal.wheel_radius_m / std::max(speed_mps, 1.0));

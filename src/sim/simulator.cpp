@@ -116,6 +116,9 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
   SpeedController speed_controller(maneuver.speed_control, model);
   const ReferencePath& path = maneuver.path;
   const bool follows_path = maneuver.steering == SteeringMode::kPathFollowing;
+  const bool replays = maneuver.steering == SteeringMode::kReplay;
+  const ReplayProfile& replay = maneuver.replay;
+  if (replays && replay.time_s.size() < 2) throw InputError("a replay needs at least two samples");
   const double ratio = vehicle.nominal.steering_ratio;
   constexpr double kG = units::kStandardGravity_mps2;
 
@@ -128,6 +131,10 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
   VehicleState x = model.straight_running_state(options.entry_speed_mps, inputs);
   x[kPosX] = -maneuver.run_up_m;
   x[kPosY] = path.y_m(x[kPosX]);
+  if (replays) {  // the log's first state: vx is the entry speed, the wheels roll at it
+    x[kVy] = replay.initial_vy_mps;
+    x[kYawRate] = replay.initial_yaw_rate_rad_s;
+  }
 
   SimulationResult result;
   ManeuverTable& table = result.table;
@@ -256,7 +263,10 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
       // Steering: the driver looks ahead; open loop follows the prescribed steering-wheel angle.
       if (follows_path) steering_command = driver.steering_wheel_command_rad(x, steering_wheel / ratio, path);
       const LongitudinalTask& task = maneuver.longitudinal;
-      if (task.mode == LongitudinalMode::kHoldSpeed || time_s < task.start_s) {
+      if (replays) {
+        speed_controller.update(replay.speed_at(time_s), x[kVx], options.driver_step_s, inputs,
+                                replay.acceleration_at(time_s));
+      } else if (task.mode == LongitudinalMode::kHoldSpeed || time_s < task.start_s) {
         speed_controller.update(options.entry_speed_mps, x[kVx], options.driver_step_s, inputs);
       } else if (task.mode == LongitudinalMode::kCoast) {
         distribute_torques(vehicle, 0.0, 0.0, inputs);
@@ -266,7 +276,11 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
         distribute_torques(vehicle, task.torque_nm, 0.0, inputs);
       }
     }
-    if (!follows_path) steering_wheel = maneuver.open_loop.angle_at(time_s);
+    if (replays) {
+      steering_wheel = replay.road_wheel_angle_at(time_s) * ratio;
+    } else if (!follows_path) {
+      steering_wheel = maneuver.open_loop.angle_at(time_s);
+    }
     if (step % steps_per_output == 0) record(time_s);
 
     const double beta = std::atan2(x[kVy], x[kVx]);

@@ -9,6 +9,7 @@
 #include "sideslip/config/sim_vehicle_json.hpp"
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/eval/time_window.hpp"
 #include "sideslip/signals/resample.hpp"
 #include "sideslip/units.hpp"
 
@@ -103,6 +104,62 @@ SimulatedTruth simulate(const SimulationRequest& request, const std::string& run
   } catch (const InputError& e) {  // the simulator does not know the file (an integration step the
     throw InputError(prefixed(names.where, fmt::format("{}: {}", out.vehicle_path, e.what())));  // modes
   }                                                                                         // cannot take)
+  return out;
+}
+
+namespace {
+constexpr double kReplaySpeedGain_per_s = 10.0;
+}  // namespace
+
+ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names) {
+  ReplayedTruth out;
+  out.simulated.vehicle_path = request.vehicle;
+  SimulationRequest simulation;  // no patch: the vehicle file as it is
+  const sim::SimVehicle vehicle = load_simulated_vehicle(simulation, request.vehicle, names);
+  const Trace log = read_log(request.log, vehicle.nominal).trace;
+  if (log.size() < 2) throw InputError(fmt::format("{}: a replay needs at least two samples", request.log.path));
+  out.measured = cut_to_window(log, request.window, median_step_s(log.time_s), request.window_what);
+  const Trace& m = out.measured;
+  if (!m.has_reference())
+    throw InputError(fmt::format("{}: the column map reads no vy or beta: nothing to validate the replay against",
+                                 request.log.path));
+
+  sim::ManeuverSpec& maneuver = out.simulated.maneuver;
+  maneuver.name = fmt::format("replay of {}", request.log.path);
+  maneuver.steering = sim::SteeringMode::kReplay;
+  sim::ReplayProfile& profile = maneuver.replay;
+  const double t0 = m.time_s.front();
+  for (std::size_t i = 0; i < m.size(); ++i) profile.time_s.push_back(m.time_s[i] - t0);
+  profile.road_wheel_angle_rad = m.steer_rad;
+  profile.speed_mps = m.vx_mps;
+  profile.initial_vy_mps = m.vy_mps.front();
+  profile.initial_yaw_rate_rad_s = m.yaw_rate_rad_s.front();
+  maneuver.duration_s = profile.duration_s();
+  // A measured speed changes at up to ±1 g: a stiffer loop than the held-speed default (1.5/s, 0.3/s²)
+  // tracks it, with the profile's acceleration fed forward. Kp·dt = 0.1 at the 10 ms driver step, well
+  // inside the sampled loop's stability (Kp·dt < 2); Ki = Kp²/4 puts both poles at −Kp/2 (critically damped).
+  maneuver.speed_control.proportional_gain_per_s = kReplaySpeedGain_per_s;
+  maneuver.speed_control.integral_gain_per_s2 = kReplaySpeedGain_per_s * kReplaySpeedGain_per_s / 4.0;
+
+  if (const std::string why = sim::integration_step_problem(request.integration_step_s, maneuver.duration_s);
+      !why.empty())
+    throw InputError(prefixed(names.where, fmt::format("{}: {}", names.integration_step, why)));
+  if (const std::string why = sim::output_step_problem(request.output_step_s, request.integration_step_s);
+      !why.empty())
+    throw InputError(prefixed(names.where, fmt::format("{}: {}", names.output_step, why)));
+  out.simulated.surface = request.surface;
+  sim::SimOptions& options = out.simulated.options;
+  options.entry_speed_mps = m.vx_mps.front();
+  options.output_step_s = request.output_step_s;
+  options.integration_step_s = request.integration_step_s;
+  options.stiffness_friction_exponent = request.stiffness_friction_exponent;
+  options.accelerometer_rotation_terms = request.accelerometer_rotation_terms;
+  try {
+    out.simulated.result = sim::run_simulation(vehicle, maneuver, request.surface, options);
+  } catch (const InputError& e) {
+    throw InputError(prefixed(names.where, fmt::format("{}: {}", request.vehicle, e.what())));
+  }
+  for (double& t : out.simulated.result.table.columns.front()) t += t0;  // the log's clock
   return out;
 }
 

@@ -48,8 +48,11 @@ struct SpeedControllerParams {
 class SpeedController {
  public:
   SpeedController(const SpeedControllerParams& params, const VehicleModel& model);
-  // Updates the integrator over dt and returns the wheel torques.
-  void update(double target_speed_mps, double speed_mps, double dt_s, VehicleInputs& inputs);
+  // Updates the integrator over dt and returns the wheel torques. A target that changes at
+  // target_acceleration_mps2 adds the force m·a it needs as a feed-forward (a replayed drive; 0 for a
+  // held speed).
+  void update(double target_speed_mps, double speed_mps, double dt_s, VehicleInputs& inputs,
+              double target_acceleration_mps2 = 0.0);
 
  private:
   SpeedControllerParams params_;

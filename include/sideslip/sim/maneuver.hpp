@@ -8,10 +8,12 @@
 
 #include "sideslip/sim/driver.hpp"
 #include "sideslip/sim/reference_path.hpp"
+#include "sideslip/sim/replay_profile.hpp"
 
 namespace sideslip::sim {
 
-enum class SteeringMode { kPathFollowing, kOpenLoop };
+// kReplay: a measured drive (replay_profile.hpp) steers and sets the target speed; duration_s is its length.
+enum class SteeringMode { kPathFollowing, kOpenLoop, kReplay };
 enum class OpenLoopSteerKind { kConstant, kSine, kChirp };
 enum class LongitudinalMode {
   kHoldSpeed,  // PI speed controller holds the entry speed throughout
@@ -69,6 +71,7 @@ struct ManeuverSpec {
   OpenLoopSteer open_loop;
   LongitudinalTask longitudinal;
   BankSection bank;  // no bank unless the config has one
+  ReplayProfile replay;  // steering kReplay only
 };
 
 }  // namespace sideslip::sim

@@ -7,6 +7,7 @@
 //   simulation → the vehicle (with its simulation patch) and the maneuver loaded, the steps checked against
 //                the maneuver's length, the run; a diverged run is one message (check_not_diverged)
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -75,6 +76,28 @@ SimulatedTruth simulate(const SimulationRequest& request, const std::string& run
                         const SimulationNames& names);
 // InputError when the run diverged (a state became non-finite, not a spin-out).
 void check_not_diverged(const SimulatedTruth& truth, const SimulationNames& names);
+// A measured drive replayed on the simulator (`simulate --replay`, docs/validation.md): the log read
+// through the run's column map and limits, cut to `window`, steers the vehicle open loop and sets the
+// speed controller's target; the run starts from the log's first vx, vy, r on the surface `surface`.
+struct ReplayRequest {
+  LogFileSpec log;
+  TimeWindow window;
+  std::string window_what = "--from/--to";  // names the window's origin in messages
+  std::string vehicle;                      // the vehicle file with its simulation section
+  sim::SurfaceSpec surface;
+  double output_step_s = 0.01;
+  double integration_step_s = 0.001;
+  std::optional<double> stiffness_friction_exponent;
+  bool accelerometer_rotation_terms = false;
+};
+struct ReplayedTruth {
+  Trace measured;           // the window of the log (SI), what the replay is compared with
+  SimulatedTruth simulated;  // its Time column in the log's clock (from the window's first sample)
+};
+// InputError naming the log (line, column), the vehicle file or the flag, like `run` and `simulate`.
+// A spun-out or diverged replay is returned: the caller reports it.
+ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names);
+
 // The simulated table as a SI Trace, for estimators told `vehicle`.
 Trace simulated_trace(const SimulatedTruth& truth, const VehicleParams& vehicle);
 
