@@ -114,9 +114,11 @@ constexpr double kReplaySpeedGain_per_s = 10.0;
 ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names) {
   ReplayedTruth out;
   out.simulated.vehicle_path = request.vehicle;
+  // The log first: a missing steering or speed column is named before the vehicle's simulation section
+  // is needed.
+  const Trace log = read_log(request.log, load_vehicle_file(request.vehicle).params).trace;
   SimulationRequest simulation;  // no patch: the vehicle file as it is
   const sim::SimVehicle vehicle = load_simulated_vehicle(simulation, request.vehicle, names);
-  const Trace log = read_log(request.log, vehicle.nominal).trace;
   if (log.size() < 2) throw InputError(fmt::format("{}: a replay needs at least two samples", request.log.path));
   out.measured = cut_to_window(log, request.window, median_step_s(log.time_s), request.window_what);
   const Trace& m = out.measured;
