@@ -23,6 +23,9 @@ const std::string kRow0 = "0, 80, 0, 0, 0, 0, 0, 0\n";
 const std::string kRow1 = "0.04, 80, 0, 0, 0, 0, 0, 0\n";
 
 std::vector<std::string> run_csv(const std::string& csv) { return {"run", csv, "--vehicle", kVehicle}; }
+std::vector<std::string> replay_args(const ScratchDir& d, const std::string& log) {
+  return {"simulate", "--replay", log, "--vehicle", kVehicle, "-o", (d / "replay.csv").string()};
+}
 
 // A small VBOX .vbo log (Latin-1 degree signs, CR-LF) with CarSim's channel names and `rows`; line 26
 // is "[data]", the rows start on line 27.
@@ -494,6 +497,55 @@ const std::vector<BadInput>& catalogue() {
              "simulate", "--maneuver", "donut", "--speed-kmh", "80", "-o", (d / "sim.csv").string()};
        },
        "--maneuver"},
+      // --- simulate --replay (docs/validation.md) ---
+      {"ReplayLogWithoutSteering",
+       [](const ScratchDir& d) {
+         return replay_args(d, file(d, "nosteer.csv", "Time, Vx, Vy, AVz, Ax, Ay\n0, 80, 0, 0, 0, 0\n"));
+       },
+       "nosteer\\.csv: missing required column: 'Steer_L1'/'Steer_R1' \\(road-wheel angles\\)"},
+      {"ReplayLogWithoutSpeed",
+       [](const ScratchDir& d) {
+         return replay_args(d, file(d, "nospeed.csv", "Time, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n0, 0, 0, 0, 0, 0, 0\n"));
+       },
+       "nospeed\\.csv: missing required column 'Vx'"},
+      {"ReplayBadRow",
+       [](const ScratchDir& d) {
+         return replay_args(d, file(d, "bad.csv", kHeader + kRow0 + "0.04, 80, 0, abc, 0, 0, 0, 0\n"));
+       },
+       "bad\\.csv:3"},
+      {"ReplayWindowOutsideTheLog",
+       [](const ScratchDir& d) {
+         std::vector<std::string> args = replay_args(d, kGoodCsv);
+         args.insert(args.end(), {"--from", "20"});
+         return args;
+       },
+       "--from/--to: start 20 s is outside the log"},
+      {"ReplayWithAManeuver",
+       [](const ScratchDir& d) {
+         std::vector<std::string> args = replay_args(d, kGoodCsv);
+         args.insert(args.end(), {"--maneuver", "dlc"});
+         return args;
+       },
+       "--maneuver: does not apply to --replay"},
+      {"ReplayFlagWithoutReplay",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"simulate", "--maneuver", "dlc", "--speed-kmh", "80", "--from", "1",
+                                         "-o", (d / "sim.csv").string()};
+       },
+       "--from: only with --replay LOG"},
+      {"ReplayVehicleWithoutSimulationSection",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"simulate", "--replay", kGoodCsv, "--vehicle",
+                                         kSourceDir + "/configs/vehicles/mismatch/big_suv_cf_plus30.json", "-o",
+                                         (d / "replay.csv").string()};
+       },
+       "big_suv_cf_plus30\\.json: key 'simulation': missing"},
+      {"ReplayOutputOntoTheLog",
+       [](const ScratchDir& d) {
+         const std::string log = file(d, "log.csv", slurp(kGoodCsv));
+         return std::vector<std::string>{"simulate", "--replay", log, "--vehicle", kVehicle, "-o", log};
+       },
+       "log\\.csv: is the input file"},
   };
   return cases;
 }
