@@ -54,6 +54,12 @@ constexpr PhysicalRange kRanges[] = {
     {"tire.curvature_lateral", -10.0, 1.0, ""},
     {"tire.curvature_longitudinal", -10.0, 1.0, ""},
     {"tire.nominal_load_n", 100.0, 2.0e5, "N"},
+    // c2, the load of the largest cornering stiffness: beyond a tire's rated load (a small car tire
+    // ≈ 4 kN, a truck's ≈ 40 kN), within the range of Fz0.
+    {"tire.cornering_stiffness_peak_load_n", 100.0, 2.0e5, "N"},
+    // An axle's cornering stiffness from a tire fit: the range of the top-level keys (vehicle_json.cpp).
+    {"tire.axle_cornering_stiffness_front_n_per_rad", 500.0, 1.0e7, "N/rad"},
+    {"tire.axle_cornering_stiffness_rear_n_per_rad", 500.0, 1.0e7, "N/rad"},
     {"tire.friction_load_sensitivity", -1.0, 1.0, ""},
     {"tire.stiffness_friction_exponent", 0.0, 1.0, ""},
     // At the wheels: a 1 kW quadricycle to a 10 MW mining haul truck; torques up to 1 MN m (a truck
@@ -185,6 +191,28 @@ SimVehicle sim_vehicle_from_file(const VehicleFile& file, const std::string& sou
     if (!(v.tire.curvature_lateral < 1.0)) t->fail("curvature_lateral", "must be < 1 (E = 1 has no peak)");
     if (!(v.tire.curvature_longitudinal < 1.0))
       t->fail("curvature_longitudinal", "must be < 1 (E = 1 has no peak)");
+    // Optional: a rear axle on other tires (sim_vehicle.hpp, RearTire). c2 given: each axle's stiffness
+    // curve passes through its own static point; the rear's lateral shape and curvature default to the
+    // front's.
+    if (t->has("cornering_stiffness_peak_load_n")) {
+      v.rear_tire.separate = true;
+      v.tire.cornering_stiffness_c2_n = in_range(*t, "cornering_stiffness_peak_load_n");
+      v.rear_tire.shape_lateral = t->number_or("rear_shape_lateral", v.tire.shape_lateral);
+      if (!(v.rear_tire.shape_lateral > 1.0 && v.rear_tire.shape_lateral < 2.0))
+        t->fail("rear_shape_lateral", "must be in (1, 2)");
+      v.rear_tire.curvature_lateral = t->number_or("rear_curvature_lateral", v.tire.curvature_lateral);
+      if (!(v.rear_tire.curvature_lateral < 1.0 && v.rear_tire.curvature_lateral >= -10.0))
+        t->fail("rear_curvature_lateral", "must be in [-10, 1) (E = 1 has no peak)");
+      const auto fitted = [&](const char* key) { return t->has(key) ? in_range(*t, key) : 0.0; };
+      v.rear_tire.axle_stiffness_front_n_per_rad = fitted("axle_cornering_stiffness_front_n_per_rad");
+      v.rear_tire.axle_stiffness_rear_n_per_rad = fitted("axle_cornering_stiffness_rear_n_per_rad");
+    } else {
+      for (const char* rear_key : {"rear_shape_lateral", "rear_curvature_lateral",
+                                   "axle_cornering_stiffness_front_n_per_rad",
+                                   "axle_cornering_stiffness_rear_n_per_rad"}) {
+        if (t->has(rear_key)) t->fail(rear_key, "needs cornering_stiffness_peak_load_n (a rear axle on other tires)");
+      }
+    }
     t->finish();
   }
   {

@@ -18,7 +18,8 @@ double smooth_sign(double x, double scale) { return x / std::sqrt(x * x + scale 
 
 }  // namespace
 
-VehicleModel::VehicleModel(const SimVehicle& vehicle) : vehicle_(vehicle), tire_(vehicle.tire) {
+VehicleModel::VehicleModel(const SimVehicle& vehicle)
+    : vehicle_(vehicle), tire_(vehicle.tire), rear_tire_(vehicle.rear_tire_params()) {
   const VehicleParams& p = vehicle_.nominal;
   const double half_track = 0.5 * p.track_width_m;
   for (std::size_t w = 0; w < 4; ++w) {
@@ -57,7 +58,7 @@ VehicleState VehicleModel::straight_running_state(double speed_mps, const Vehicl
     const double load = is_front(w) ? static_load_front_n_ : static_load_rear_n_;
     const double force = (torques.drive_torque_nm[w] - torques.brake_torque_nm[w]) / rw -
                          vehicle_.rolling_resistance_coefficient * load;
-    const double kappa = force / tire_.slip_stiffness_n(load);
+    const double kappa = force / tire_of(w).slip_stiffness_n(load);
     x[kSpinFrontLeft + w] = speed_mps * (1.0 + kappa) / rw;
   }
   return x;
@@ -111,7 +112,7 @@ void VehicleModel::evaluate(const VehicleState& x, const VehicleInputs& u, Vehic
     const double spin = x[kSpinFrontLeft + w];
     const double alpha = std::atan(v_lat / speed_ref);  // ISO slip angle (speed_ref > 0)
     const double kappa = (spin * rw - v_long) / speed_ref;
-    const TireForces f = tire_.forces(alpha, kappa, load, u.road_mu[w]);
+    const TireForces f = tire_of(w).forces(alpha, kappa, load, u.road_mu[w]);
     out.slip_angle_rad[w] = alpha;
     out.slip_ratio[w] = kappa;
     out.force_x_n[w] = f.longitudinal_n;

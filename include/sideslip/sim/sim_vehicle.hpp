@@ -32,8 +32,25 @@ struct SimVehicle {
   double pitch_damping_nms_per_rad = 0.0;
   double load_transfer_lag_s = 0.0;  // time constant of the accelerations that drive load transfer
 
-  // Tires: one set of coefficients for all four (the axle stiffnesses come from the load).
+  // Tires: one set of coefficients for all four (the axle stiffnesses come from the load), unless the
+  // rear axle runs other tires (rear_tire).
   TireParams tire;
+  // A rear axle on other tires (wider ones, as on many sports and racing cars): its own cornering-stiffness
+  // curve c1 sin(2 atan(Fz/c2)) with the front's c2, and its own lateral shape C and curvature E; every
+  // other coefficient is the front's. The file asks for it by giving tire.cornering_stiffness_peak_load_n
+  // (c2): each axle's curve then passes through its own static point.
+  // With it the file may also give the axles' own cornering stiffnesses at static load (a tire fit,
+  // tire.axle_cornering_stiffness_*_n_per_rad) instead of the estimators' nominal Cf, Cr (0: nominal).
+  struct RearTire {
+    bool separate = false;
+    double axle_stiffness_front_n_per_rad = 0.0;
+    double axle_stiffness_rear_n_per_rad = 0.0;
+    double cornering_stiffness_c1_n_per_rad = 0.0;
+    double shape_lateral = 0.0;
+    double curvature_lateral = 0.0;
+  } rear_tire;
+  // The rear wheels' tire: `tire`, with rear_tire's coefficients when separate.
+  TireParams rear_tire_params() const;
 
   // Drivetrain and brakes (torques at the wheels).
   DrivenAxle driven_axle = DrivenAxle::kRear;
@@ -63,7 +80,9 @@ struct SimVehicle {
   double static_load_rear_n() const;
 };
 
-// Calibrates the tire to the nominal axle stiffnesses: with one tire on both axles,
+// Calibrates the tire to the nominal axle stiffnesses. With tire.cornering_stiffness_c2_n already set
+// (a rear axle on other tires), each axle's c1 = K (1 + q²)/(2q), q = Fz/c2, at its static point K, Fz.
+// Otherwise, with one tire on both axles,
 // Kα(Fz) = c1 sin(2 atan(Fz/c2)) must pass through both static points (Fz_front, Cf/2) and
 // (Fz_rear, Cr/2), which fixes c1 and c2 exactly. A pair of stiffnesses that no such curve fits
 // (stiffness growing faster than load) is an InputError naming `source`.

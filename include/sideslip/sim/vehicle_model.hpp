@@ -95,7 +95,8 @@ class VehicleModel {
   // Wheel-centre position in vehicle axes.
   double wheel_x_m(std::size_t wheel) const { return wheel_x_[wheel]; }
   double wheel_y_m(std::size_t wheel) const { return wheel_y_[wheel]; }
-  const Tire& tire() const { return tire_; }
+  const Tire& tire() const { return tire_; }  // the front wheels' (the rear's too unless rear_tire.separate)
+  const Tire& tire_of(std::size_t wheel) const { return wheel == kRearLeft || wheel == kRearRight ? rear_tire_ : tire_; }
   double roll_arm_m() const { return roll_arm_m_; }    // h': sprung CG above the roll axis
   double pitch_arm_m() const { return pitch_arm_m_; }  // hp: sprung CG above the pitch centre
   double roll_inertia_axis_kgm2() const { return roll_inertia_axis_kgm2_; }    // Ixs + ms h'²
@@ -114,6 +115,7 @@ class VehicleModel {
  private:
   SimVehicle vehicle_;
   Tire tire_;
+  Tire rear_tire_;
   std::array<double, 4> wheel_x_{}, wheel_y_{};
   double static_load_front_n_, static_load_rear_n_;
   double sprung_share_front_;       // ms,f / ms
