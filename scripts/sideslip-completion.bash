@@ -8,7 +8,8 @@ _sideslip_flags() {
     run) echo "--vehicle --config --noise --seed --estimators --format --trace --from --to --print-config" ;;
     simulate)
       echo "--maneuver --mu --mu-left --mu-right --speed-kmh --vehicle --maneuver-config --output-step-s" \
-        "--integration-step-s --stiffness-friction-exponent --accelerometer-rotation-terms -o --output"
+        "--integration-step-s --stiffness-friction-exponent --accelerometer-rotation-terms --replay --config" \
+        "--from --to --format -o --output"
       ;;
     sweep) echo "--out --jobs --shard --seeds --print-config" ;;
     merge) echo "--out" ;;
@@ -43,7 +44,11 @@ _sideslip() {
   case $prev in
     --noise) values="paper none" ;;
     --format)
-      if [[ $command == identify || $command == inspect ]]; then values="table json"; else values="table json csv"; fi
+      if [[ $command == identify || $command == inspect || $command == simulate ]]; then
+        values="table json"
+      else
+        values="table json csv"
+      fi
       ;;
     --estimators) values="aoki fw ekf fusion" ;;
     --mu) values="high low split" ;;
@@ -52,7 +57,7 @@ _sideslip() {
       values+=" sine_steer_limit sine_steer_limit_low_mu straight_bank"
       ;;
     --out) mapfile -t COMPREPLY < <(compgen -d -- "$cur"); return ;;
-    --vehicle | --config | --trace | --maneuver-config | -o | --output)
+    --vehicle | --config | --trace | --maneuver-config | --replay | -o | --output)
       mapfile -t COMPREPLY < <(compgen -f -- "$cur")
       return
       ;;
