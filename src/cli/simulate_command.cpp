@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "sideslip/formats/closest_names.hpp"
 #include "commands.hpp"
 #include "console.hpp"
 #include "member_flag.hpp"
@@ -18,10 +17,11 @@
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/eval/replay_validation.hpp"
-#include "sideslip/reports/replay_report.hpp"
 #include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/formats/closest_names.hpp"
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/maneuver_csv_writer.hpp"
+#include "sideslip/reports/replay_report.hpp"
 #include "sideslip/sim/maneuver.hpp"
 #include "sideslip/sim/simulator.hpp"
 #include "sideslip/sim/surface.hpp"
@@ -59,8 +59,9 @@ void check_mode_flags(const SimulateArgs& args) {
   const bool replaying = !args.replay.empty();
   const auto refuse = [&](bool given, const char* flag) {
     if (!given) return;
-    throw UsageError(replaying ? fmt::format("{}: does not apply to --replay (the log steers and sets the speed)", flag)
-                               : fmt::format("{}: only with --replay LOG", flag));
+    throw UsageError(
+        replaying ? fmt::format("{}: does not apply to --replay (the log steers and sets the speed)", flag)
+                  : fmt::format("{}: only with --replay LOG", flag));
   };
   if (replaying) {
     refuse(args.maneuver_given, "--maneuver");
@@ -69,7 +70,8 @@ void check_mode_flags(const SimulateArgs& args) {
     refuse(args.mu_left_given, "--mu-left");
     refuse(args.mu_right_given, "--mu-right");
     if (args.mu == "split")
-      throw UsageError("--mu: split does not apply to --replay (left and right of a course the log does not have)");
+      throw UsageError(
+          "--mu: split does not apply to --replay (left and right of a course the log does not have)");
     return;
   }
   refuse(args.config.has_value(), "--config");
@@ -84,11 +86,13 @@ void check_mode_flags(const SimulateArgs& args) {
 // first state; the simulated trace goes to -o, the validation report to stdout.
 void run_replay(const SimulateArgs& args) {
   RunConfig config;
-  const std::string config_path = args.config ? require_input_file(*args.config, "run config") : std::string();
+  const std::string config_path =
+      args.config ? require_input_file(*args.config, "run config") : std::string();
   if (args.config) config = load_run_config(config_path);
   ReplayRequest request;
   request.log = log_file_spec(require_input_file(args.replay, "log"), config);
-  request.vehicle = require_input_file(args.vehicle_given ? args.vehicle : config.vehicle_path, "vehicle file");
+  request.vehicle =
+      require_input_file(args.vehicle_given ? args.vehicle : config.vehicle_path, "vehicle file");
   request.window = config.window;
   if (args.from_s) request.window.start_s = *args.from_s;
   if (args.to_s) request.window.end_s = *args.to_s;
@@ -97,7 +101,8 @@ void run_replay(const SimulateArgs& args) {
   request.output_step_s = args.output_step_s;
   request.integration_step_s = args.integration_step_s;
   request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
-  if (args.stiffness_friction_exponent_given) request.stiffness_friction_exponent = args.stiffness_friction_exponent;
+  if (args.stiffness_friction_exponent_given)
+    request.stiffness_friction_exponent = args.stiffness_friction_exponent;
   std::vector<std::string> inputs = {request.log.path, request.vehicle};
   if (args.config) inputs.push_back(config_path);
   check_output_targets(std::vector<std::string>{args.output}, inputs);
@@ -108,8 +113,8 @@ void run_replay(const SimulateArgs& args) {
   const ReplayOutcome outcome = replay_outcome(replayed);
   ReplayComparison comparison;
   if (outcome.status == "completed")
-    comparison = compare_replay(simulated_trace(replayed.simulated, load_vehicle_file(request.vehicle).params),
-                                replayed.measured);
+    comparison = compare_replay(
+        simulated_trace(replayed.simulated, load_vehicle_file(request.vehicle).params), replayed.measured);
   print_result(args.format == "json" ? format_replay_json(request.log.path, replayed, comparison)
                                      : format_replay_table(request.log.path, replayed, comparison));
   if (outcome.status != "completed")
@@ -138,10 +143,10 @@ void run_simulate(const SimulateArgs& args) {
 
   SimulationRequest request;
   request.vehicle = require_input_file(args.vehicle, "vehicle file");
-  request.maneuver_config = require_input_file(
-      args.maneuver_config.empty() ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
-                                   : args.maneuver_config,
-      "maneuver config");
+  request.maneuver_config = require_input_file(args.maneuver_config.empty()
+                                                   ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
+                                                   : args.maneuver_config,
+                                               "maneuver config");
   const std::vector<std::string> inputs = {request.vehicle, request.maneuver_config};
   check_output_targets(std::vector<std::string>{args.output}, inputs);
   request.mu_left = surface.mu_left;
@@ -234,9 +239,9 @@ void add_simulate_command(CLI::App& app) {
   CLI::Option* vehicle = cmd->add_option("--vehicle", args->vehicle,
                                          "vehicle JSON with a simulation section (--replay: default the "
                                          "run config's vehicle)")
-                              ->capture_default_str();
+                             ->capture_default_str();
   CLI::Option* maneuver_config = cmd->add_option("--maneuver-config", args->maneuver_config,
-                  "maneuver JSON (default configs/maneuvers/<maneuver>.json)");
+                                                 "maneuver JSON (default configs/maneuvers/<maneuver>.json)");
   cmd->add_option("--output-step-s", args->output_step_s, "output sample step (s)")->capture_default_str();
   cmd->add_option("--integration-step-s", args->integration_step_s, "RK4 step (s), at most 0.001")
       ->capture_default_str();

@@ -207,10 +207,11 @@ SimVehicle sim_vehicle_from_file(const VehicleFile& file, const std::string& sou
       v.rear_tire.axle_stiffness_front_n_per_rad = fitted("axle_cornering_stiffness_front_n_per_rad");
       v.rear_tire.axle_stiffness_rear_n_per_rad = fitted("axle_cornering_stiffness_rear_n_per_rad");
     } else {
-      for (const char* rear_key : {"rear_shape_lateral", "rear_curvature_lateral",
-                                   "axle_cornering_stiffness_front_n_per_rad",
-                                   "axle_cornering_stiffness_rear_n_per_rad"}) {
-        if (t->has(rear_key)) t->fail(rear_key, "needs cornering_stiffness_peak_load_n (a rear axle on other tires)");
+      for (const char* rear_key :
+           {"rear_shape_lateral", "rear_curvature_lateral", "axle_cornering_stiffness_front_n_per_rad",
+            "axle_cornering_stiffness_rear_n_per_rad"}) {
+        if (t->has(rear_key))
+          t->fail(rear_key, "needs cornering_stiffness_peak_load_n (a rear axle on other tires)");
       }
     }
     t->finish();

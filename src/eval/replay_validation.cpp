@@ -20,8 +20,8 @@ double mean_of(const std::vector<double>& v) {
 // Cross-covariance of s shifted by k samples against m, the biased estimate (divided by n, not by the
 // overlap; Box & Jenkins, "Time Series Analysis", §12.1.3): c(k) = (1/n) Σ_i (s[i + k] − s̄)(m[i] − m̄).
 // Dividing by the overlap would favour large |k| whenever the ends are quiet (straight running).
-double cross_covariance(const std::vector<double>& s, const std::vector<double>& m, double s_mean, double m_mean,
-                        long long k) {
+double cross_covariance(const std::vector<double>& s, const std::vector<double>& m, double s_mean,
+                        double m_mean, long long k) {
   const auto n = static_cast<long long>(m.size());
   const long long first = std::max(0LL, -k), past_last = std::min(n, n - k);
   double sum = 0.0;
@@ -43,13 +43,23 @@ double at_time(const std::vector<double>& time, const std::vector<double>& value
 }  // namespace
 
 const std::vector<ReplaySignal>& replay_signals() {
-  static const std::vector<ReplaySignal> signals{
-      {"yaw_rate", "deg/s", units::rad_to_deg(1.0), [](const Trace& t) -> const auto& { return t.yaw_rate_rad_s; }},
-      {"ay", "m/s2", 1.0, [](const Trace& t) -> const auto& { return t.ay_mps2; }},
-      {"beta", "deg", units::rad_to_deg(1.0), [](const Trace& t) -> const auto& { return t.beta_rad; }},
-      {"vy", "m/s", 1.0, [](const Trace& t) -> const auto& { return t.vy_mps; }},
-  };
-  return signals;
+  static const std::vector<ReplaySignal> signals{{"yaw_rate", "deg/s", units::rad_to_deg(1.0),
+                                                  [](const Trace& t) -> const auto& {return t.yaw_rate_rad_s;
+}
+}  // namespace sideslip
+, {"ay", "m/s2", 1.0, [](const Trace& t) -> const auto& {return t.ay_mps2;
+}
+}
+, {"beta", "deg", units::rad_to_deg(1.0), [](const Trace& t) -> const auto& {return t.beta_rad;
+}
+}
+, {"vy", "m/s", 1.0, [](const Trace& t) -> const auto& {return t.vy_mps;
+}
+}
+,
+}
+;
+return signals;
 }
 
 SignalAgreement signal_agreement(const std::vector<double>& simulated, const std::vector<double>& measured,
@@ -73,8 +83,8 @@ SignalAgreement signal_agreement(const std::vector<double>& simulated, const std
                                   : std::numeric_limits<double>::quiet_NaN();
   a.r_squared = sst > 0.0 ? 1.0 - sse / sst : std::numeric_limits<double>::quiet_NaN();
   // The lag: argmax_k c(k) over |k| dt ≤ kMaxLag_s and at most half the series (the overlap stays long).
-  const auto max_k = std::min(static_cast<long long>(std::floor(kMaxLag_s / dt_s + 1e-9)),
-                              static_cast<long long>(n / 2));
+  const auto max_k =
+      std::min(static_cast<long long>(std::floor(kMaxLag_s / dt_s + 1e-9)), static_cast<long long>(n / 2));
   long long best_k = 0;
   double best = cross_covariance(simulated, measured, s_mean, m_mean, 0);
   for (long long k = 1; k <= max_k; ++k) {

@@ -9,7 +9,9 @@ namespace sideslip {
 namespace {
 
 // NaN (a measured signal that is zero throughout) as JSON null.
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
@@ -38,8 +40,8 @@ std::string format_replay_table(const std::string& log, const ReplayedTruth& rep
   for (std::size_t i = 0; i < replay_signals().size(); ++i) {
     const ReplaySignal& signal = replay_signals()[i];
     const SignalAgreement& a = comparison.signals[i];
-    out += fmt::format("{:<10} {:>6} {:>10.4f} {:>10.4f} {:>7.3f} {:>7.3f} {:>7.2f}\n", signal.name, signal.unit,
-                       a.rms_error * signal.report_scale, a.max_abs_error * signal.report_scale,
+    out += fmt::format("{:<10} {:>6} {:>10.4f} {:>10.4f} {:>7.3f} {:>7.3f} {:>7.2f}\n", signal.name,
+                       signal.unit, a.rms_error * signal.report_scale, a.max_abs_error * signal.report_scale,
                        a.normalised_rms, a.r_squared, a.lag_s);
   }
   return out;

@@ -53,7 +53,8 @@ void fit_cornering_stiffness(SimVehicle& v, const std::string& source) {
     const double fitted_f = v.rear_tire.axle_stiffness_front_n_per_rad;
     const double fitted_r = v.rear_tire.axle_stiffness_rear_n_per_rad;
     v.tire.cornering_stiffness_c1_n_per_rad = c1_through(fitted_f > 0.0 ? 0.5 * fitted_f : k_f, load_f, c2);
-    v.rear_tire.cornering_stiffness_c1_n_per_rad = c1_through(fitted_r > 0.0 ? 0.5 * fitted_r : k_r, load_r, c2);
+    v.rear_tire.cornering_stiffness_c1_n_per_rad =
+        c1_through(fitted_r > 0.0 ? 0.5 * fitted_r : k_r, load_r, c2);
     return;
   }
   const double ratio_k = k_f / k_r, ratio_load = load_f / load_r;

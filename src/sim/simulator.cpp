@@ -107,9 +107,9 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
     effective_vehicle.tire.stiffness_friction_exponent = p;
   }
   const VehicleModel model(effective_vehicle);
-  if (const std::string why =
-          integration_stability_problem(model, options.entry_speed_mps, std::max(surface.mu_left, surface.mu_right),
-                                        dt, {options.output_step_s, options.driver_step_s});
+  if (const std::string why = integration_stability_problem(model, options.entry_speed_mps,
+                                                            std::max(surface.mu_left, surface.mu_right), dt,
+                                                            {options.output_step_s, options.driver_step_s});
       !why.empty())
     throw InputError(fmt::format("integration step: {}", why));
   const PreviewDriver driver(maneuver.driver, vehicle.nominal);

@@ -38,13 +38,25 @@ sim::SimVehicle load_simulated_vehicle(const SimulationRequest& request, const s
   } catch (const InputError& e) {
     throw InputError(prefixed(names.where, e.what()));
   }
-  if (!request.vehicle_simulation_patch.empty()) file.simulation.merge_patch(request.vehicle_simulation_patch);
+  if (!request.vehicle_simulation_patch.empty())
+    file.simulation.merge_patch(request.vehicle_simulation_patch);
   return sim::sim_vehicle_from_file(file, path);
+}
+
+// The steps against their bounds and the run's length, named by their flags or keys.
+void check_steps(double integration_step_s, double output_step_s, double duration_s,
+                 const SimulationNames& names) {
+  if (const std::string why = sim::integration_step_problem(integration_step_s, duration_s); !why.empty())
+    throw InputError(prefixed(names.where, fmt::format("{}: {}", names.integration_step, why)));
+  if (const std::string why = sim::output_step_problem(output_step_s, integration_step_s); !why.empty())
+    throw InputError(prefixed(names.where, fmt::format("{}: {}", names.output_step, why)));
 }
 
 }  // namespace
 
-LogFileSpec log_file_spec(const std::string& path, const RunConfig& run) { return {path, run.columns, run.input}; }
+LogFileSpec log_file_spec(const std::string& path, const RunConfig& run) {
+  return {path, run.columns, run.input};
+}
 
 LogTruth log_from_table(const ManeuverTable& table, const LogFileSpec& spec, const VehicleParams& vehicle) {
   LogTruth out;
@@ -54,7 +66,8 @@ LogTruth log_from_table(const ManeuverTable& table, const LogFileSpec& spec, con
 }
 
 LogTruth read_log(const LogFileSpec& spec, const VehicleParams& vehicle) {
-  return log_from_table(read_maneuver_table(spec.path, spec.input.max_log_bytes, &spec.columns), spec, vehicle);
+  return log_from_table(read_maneuver_table(spec.path, spec.input.max_log_bytes, &spec.columns), spec,
+                        vehicle);
 }
 
 std::string accepted_gap_warning(const std::string& file, const TimeGap& gap) {
@@ -86,12 +99,7 @@ SimulatedTruth simulate(const SimulationRequest& request, const std::string& run
   out.vehicle_path = request.vehicle.empty() ? run_vehicle_path : request.vehicle;
   const sim::SimVehicle vehicle = load_simulated_vehicle(request, out.vehicle_path, names);
   out.maneuver = sim::load_maneuver(request.maneuver_path());
-  if (const std::string why = sim::integration_step_problem(request.integration_step_s, out.maneuver.duration_s);
-      !why.empty())
-    throw InputError(prefixed(names.where, fmt::format("{}: {}", names.integration_step, why)));
-  if (const std::string why = sim::output_step_problem(request.output_step_s, request.integration_step_s);
-      !why.empty())
-    throw InputError(prefixed(names.where, fmt::format("{}: {}", names.output_step, why)));
+  check_steps(request.integration_step_s, request.output_step_s, out.maneuver.duration_s, names);
   out.surface.mu_left = request.mu_left;
   out.surface.mu_right = request.mu_right;
   out.options.entry_speed_mps = units::kmh_to_mps(request.speed_kmh);
@@ -103,7 +111,7 @@ SimulatedTruth simulate(const SimulationRequest& request, const std::string& run
     out.result = sim::run_simulation(vehicle, out.maneuver, out.surface, out.options);
   } catch (const InputError& e) {  // the simulator does not know the file (an integration step the
     throw InputError(prefixed(names.where, fmt::format("{}: {}", out.vehicle_path, e.what())));  // modes
-  }                                                                                         // cannot take)
+  }  // cannot take)
   return out;
 }
 
@@ -119,12 +127,13 @@ ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names)
   const Trace log = read_log(request.log, load_vehicle_file(request.vehicle).params).trace;
   SimulationRequest simulation;  // no patch: the vehicle file as it is
   const sim::SimVehicle vehicle = load_simulated_vehicle(simulation, request.vehicle, names);
-  if (log.size() < 2) throw InputError(fmt::format("{}: a replay needs at least two samples", request.log.path));
+  if (log.size() < 2)
+    throw InputError(fmt::format("{}: a replay needs at least two samples", request.log.path));
   out.measured = cut_to_window(log, request.window, median_step_s(log.time_s), request.window_what);
   const Trace& m = out.measured;
   if (!m.has_reference())
-    throw InputError(fmt::format("{}: the column map reads no vy or beta: nothing to validate the replay against",
-                                 request.log.path));
+    throw InputError(fmt::format(
+        "{}: the column map reads no vy or beta: nothing to validate the replay against", request.log.path));
 
   sim::ManeuverSpec& maneuver = out.simulated.maneuver;
   maneuver.name = fmt::format("replay of {}", request.log.path);
@@ -143,12 +152,7 @@ ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names)
   maneuver.speed_control.proportional_gain_per_s = kReplaySpeedGain_per_s;
   maneuver.speed_control.integral_gain_per_s2 = kReplaySpeedGain_per_s * kReplaySpeedGain_per_s / 4.0;
 
-  if (const std::string why = sim::integration_step_problem(request.integration_step_s, maneuver.duration_s);
-      !why.empty())
-    throw InputError(prefixed(names.where, fmt::format("{}: {}", names.integration_step, why)));
-  if (const std::string why = sim::output_step_problem(request.output_step_s, request.integration_step_s);
-      !why.empty())
-    throw InputError(prefixed(names.where, fmt::format("{}: {}", names.output_step, why)));
+  check_steps(request.integration_step_s, request.output_step_s, maneuver.duration_s, names);
   out.simulated.surface = request.surface;
   sim::SimOptions& options = out.simulated.options;
   options.entry_speed_mps = m.vx_mps.front();

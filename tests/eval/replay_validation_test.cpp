@@ -54,7 +54,7 @@ TEST(ReplayValidation, AScaledCopyHasTheScaleErrorAsNrms) {
 
 TEST(ReplayValidation, ADelayedCopyIsFoundAtItsDelayEitherWay) {
   const std::vector<double> m = manoeuvre();
-  EXPECT_NEAR(signal_agreement(manoeuvre(0.13), m, kDt).lag_s, 0.13, 1e-12);   // the simulation lags
+  EXPECT_NEAR(signal_agreement(manoeuvre(0.13), m, kDt).lag_s, 0.13, 1e-12);    // the simulation lags
   EXPECT_NEAR(signal_agreement(manoeuvre(-0.27), m, kDt).lag_s, -0.27, 1e-12);  // it leads
   // Beyond the searched ±1 s the lag stays inside it.
   EXPECT_LE(std::abs(signal_agreement(manoeuvre(1.5), m, kDt).lag_s), kMaxLag_s);

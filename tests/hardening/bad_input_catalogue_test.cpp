@@ -505,7 +505,8 @@ const std::vector<BadInput>& catalogue() {
        "nosteer\\.csv: missing required column: 'Steer_L1'/'Steer_R1' \\(road-wheel angles\\)"},
       {"ReplayLogWithoutSpeed",
        [](const ScratchDir& d) {
-         return replay_args(d, file(d, "nospeed.csv", "Time, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n0, 0, 0, 0, 0, 0, 0\n"));
+         return replay_args(
+             d, file(d, "nospeed.csv", "Time, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n0, 0, 0, 0, 0, 0, 0\n"));
        },
        "nospeed\\.csv: missing required column 'Vx'"},
       {"ReplayBadRow",
@@ -529,14 +530,18 @@ const std::vector<BadInput>& catalogue() {
        "--maneuver: does not apply to --replay"},
       {"ReplayFlagWithoutReplay",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"simulate", "--maneuver", "dlc", "--speed-kmh", "80", "--from", "1",
-                                         "-o", (d / "sim.csv").string()};
+         return std::vector<std::string>{"simulate", "--maneuver", "dlc", "--speed-kmh",           "80",
+                                         "--from",   "1",          "-o",  (d / "sim.csv").string()};
        },
        "--from: only with --replay LOG"},
       {"ReplayVehicleWithoutSimulationSection",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"simulate", "--replay", kGoodCsv, "--vehicle",
-                                         kSourceDir + "/configs/vehicles/mismatch/big_suv_cf_plus30.json", "-o",
+         return std::vector<std::string>{"simulate",
+                                         "--replay",
+                                         kGoodCsv,
+                                         "--vehicle",
+                                         kSourceDir + "/configs/vehicles/mismatch/big_suv_cf_plus30.json",
+                                         "-o",
                                          (d / "replay.csv").string()};
        },
        "big_suv_cf_plus30\\.json: key 'simulation': missing"},

@@ -19,7 +19,7 @@ namespace {
 
 VehicleFile ferrari_file() {
   VehicleFile file;
-  testing::in_source_dir([&] { file = load_vehicle_file("configs/vehicles/ferrari_250lm.json"); });
+  ::sideslip::testing::in_source_dir([&] { file = load_vehicle_file("configs/vehicles/ferrari_250lm.json"); });
   return file;
 }
 
@@ -30,10 +30,10 @@ TEST(RearTire, EachAxlePassesThroughItsOwnStaticPoint) {
   const VehicleModel model(v);
   const double fitted_front = file.simulation["tire"]["axle_cornering_stiffness_front_n_per_rad"];
   const double fitted_rear = file.simulation["tire"]["axle_cornering_stiffness_rear_n_per_rad"];
-  EXPECT_NEAR(2.0 * model.tire_of(kFrontLeft).cornering_stiffness_n_per_rad(v.static_load_front_n()), fitted_front,
-              1e-9 * fitted_front);
-  EXPECT_NEAR(2.0 * model.tire_of(kRearRight).cornering_stiffness_n_per_rad(v.static_load_rear_n()), fitted_rear,
-              1e-9 * fitted_rear);
+  EXPECT_NEAR(2.0 * model.tire_of(kFrontLeft).cornering_stiffness_n_per_rad(v.static_load_front_n()),
+              fitted_front, 1e-9 * fitted_front);
+  EXPECT_NEAR(2.0 * model.tire_of(kRearRight).cornering_stiffness_n_per_rad(v.static_load_rear_n()),
+              fitted_rear, 1e-9 * fitted_rear);
   // Both curves peak at the same load c2 (the derivative of sin(2 atan q) vanishes at q = 1).
   const double c2 = v.tire.cornering_stiffness_c2_n, h = 1.0;
   for (const std::size_t w : {kFrontLeft, kRearLeft}) {
@@ -65,7 +65,8 @@ TEST(RearTire, ARearKeyWithoutThePeakLoadIsRefusedByName) {
     sim_vehicle_from_file(file, "f.json");
     FAIL() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("needs cornering_stiffness_peak_load_n"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("needs cornering_stiffness_peak_load_n"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -21,8 +21,8 @@ struct ReplaySignal {
 const std::vector<ReplaySignal>& replay_signals();
 
 struct SignalAgreement {
-  double rms_error = 0.0;      // √mean (s − m)², SI
-  double max_abs_error = 0.0;  // max |s − m|, SI
+  double rms_error = 0.0;       // √mean (s − m)², SI
+  double max_abs_error = 0.0;   // max |s − m|, SI
   double normalised_rms = 0.0;  // rms_error / √mean m²
   double r_squared = 0.0;       // 1 − Σ (s − m)² / Σ (m − m̄)²
   double lag_s = 0.0;           // k·dt maximising the cross-covariance of s(t + k dt) with m(t); > 0: s lags
@@ -36,7 +36,7 @@ SignalAgreement signal_agreement(const std::vector<double>& simulated, const std
                                  double dt_s);
 
 struct ReplayComparison {
-  std::vector<double> time_s;  // the common grid: the simulated samples inside the measured span
+  std::vector<double> time_s;            // the common grid: the simulated samples inside the measured span
   std::vector<SignalAgreement> signals;  // in replay_signals() order
 };
 // `measured` interpolated linearly at the simulated samples' times (the simulator's uniform output step).

@@ -70,7 +70,7 @@ struct ManeuverSpec {
   SpeedControllerParams speed_control;
   OpenLoopSteer open_loop;
   LongitudinalTask longitudinal;
-  BankSection bank;  // no bank unless the config has one
+  BankSection bank;      // no bank unless the config has one
   ReplayProfile replay;  // steering kReplay only
 };
 

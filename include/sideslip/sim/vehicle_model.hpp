@@ -96,7 +96,9 @@ class VehicleModel {
   double wheel_x_m(std::size_t wheel) const { return wheel_x_[wheel]; }
   double wheel_y_m(std::size_t wheel) const { return wheel_y_[wheel]; }
   const Tire& tire() const { return tire_; }  // the front wheels' (the rear's too unless rear_tire.separate)
-  const Tire& tire_of(std::size_t wheel) const { return wheel == kRearLeft || wheel == kRearRight ? rear_tire_ : tire_; }
+  const Tire& tire_of(std::size_t wheel) const {
+    return wheel == kRearLeft || wheel == kRearRight ? rear_tire_ : tire_;
+  }
   double roll_arm_m() const { return roll_arm_m_; }    // h': sprung CG above the roll axis
   double pitch_arm_m() const { return pitch_arm_m_; }  // hp: sprung CG above the pitch centre
   double roll_inertia_axis_kgm2() const { return roll_inertia_axis_kgm2_; }    // Ixs + ms h'²

@@ -91,7 +91,7 @@ struct ReplayRequest {
   bool accelerometer_rotation_terms = false;
 };
 struct ReplayedTruth {
-  Trace measured;           // the window of the log (SI), what the replay is compared with
+  Trace measured;            // the window of the log (SI), what the replay is compared with
   SimulatedTruth simulated;  // its Time column in the log's clock (from the window's first sample)
 };
 // InputError naming the log (line, column), the vehicle file or the flag, like `run` and `simulate`.
