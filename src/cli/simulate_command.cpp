@@ -223,7 +223,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--maneuver", args->maneuver,
                   "dlc | slalom | constant_steer[_mild|_limit] | sine_steer[_mild|_limit|_limit_low_mu] | "
                   "straight_bank "
-                  "(configs/maneuvers/<name>.json)")
+                  "(configs/maneuvers/<name>.json); required unless --replay")
       ->check(one_of("--maneuver", {"dlc", "slalom", "constant_steer", "constant_steer_mild",
                                     "constant_steer_limit", "sine_steer", "sine_steer_mild",
                                     "sine_steer_limit", "sine_steer_limit_low_mu", "straight_bank"}));
@@ -235,7 +235,7 @@ void add_simulate_command(CLI::App& app) {
   CLI::Option* right =
       cmd->add_option("--mu-right", args->mu_right, "friction right of the path (overrides --mu)");
   CLI::Option* speed =
-      cmd->add_option("--speed-kmh", args->speed_kmh, "entry speed (km/h), held by the speed controller");
+      cmd->add_option("--speed-kmh", args->speed_kmh, "entry speed (km/h), held by the speed controller; required unless --replay");
   CLI::Option* vehicle = cmd->add_option("--vehicle", args->vehicle,
                                          "vehicle JSON with a simulation section (--replay: default the "
                                          "run config's vehicle)")
