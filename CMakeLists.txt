@@ -59,8 +59,9 @@ target_include_directories(sideslip_core PRIVATE ${PROJECT_BINARY_DIR}/generated
 # (formats/data_files.hpp). Only that source sees the path, so a new prefix rebuilds one file.
 include(GNUInstallDirs)
 set(SIDESLIP_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/sideslip)
+# The binary in this build tree (not an installed copy) also reads the source tree's data.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/formats/data_files.cpp PROPERTIES
-  COMPILE_DEFINITIONS "SIDESLIP_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/sideslip\"")
+  COMPILE_DEFINITIONS "SIDESLIP_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/sideslip\";SIDESLIP_BUILD_TREE_DIR=\"${PROJECT_BINARY_DIR}\";SIDESLIP_SOURCE_TREE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 file(GLOB SIDESLIP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sideslip ${SIDESLIP_CLI_SOURCES})

@@ -23,6 +23,7 @@
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/reports/identification_report.hpp"
 #include "sideslip/truth/truth_source.hpp"
+#include "used_files.hpp"
 
 namespace sideslip::cli {
 namespace {
@@ -48,11 +49,16 @@ void identify(const IdentifyOptions& o) {
         "sideslip (vy or beta) in the log",
         o.config.value_or("config")));
   }
-  const std::string vehicle_path = require_input_file(config.vehicle_path, "vehicle file");
+  const bool default_vehicle = !o.vehicle && config.vehicle_path == RunConfig{}.vehicle_path;
+  const std::string vehicle_path =
+      require_input_file(config.vehicle_path, "vehicle file", default_vehicle_note(default_vehicle));
+  const std::optional<std::string> config_file =
+      o.config ? std::optional<std::string>(locate_input_file(*o.config)) : std::nullopt;
   // Every file the command reads: the vehicle file it writes may never be one of them.
-  std::vector<std::string> inputs = {o.file, vehicle_path};
-  if (o.config) inputs.push_back(*o.config);
+  std::vector<std::string> inputs = {locate_input_file(o.file), vehicle_path};
+  if (config_file) inputs.push_back(*config_file);
   check_output_targets(std::vector<std::string>{o.out}, inputs);
+  print_log(used_files_line("identify", vehicle_path, default_vehicle, config_file));
   const nlohmann::json vehicle_json = parse_json_file(vehicle_path);
   const VehicleParams vehicle = vehicle_from_json(vehicle_json, vehicle_path).params;
 
@@ -94,11 +100,12 @@ void add_identify_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "identify", "Fit the axle cornering stiffnesses to a log with a reference and write the vehicle file");
   cmd->add_option("file", options->file,
-                  "Log with a reference sideslip (maneuver CSV, or any log via a column map)")
+                  "Log with a reference sideslip (maneuver CSV, or any log via a column map); - reads "
+                  "standard input")
       ->required();
   cmd->add_option("--config", options->config, "Run config JSON (its column map and vehicle are used)");
   cmd->add_option("--vehicle", options->vehicle, "Vehicle JSON to start from (default: the config's)");
-  cmd->add_option("-o,--output", options->out, "Vehicle JSON to write, with the fitted stiffnesses")
+  cmd->add_option("-o,--output", options->out, "Vehicle JSON to write, with the fitted stiffnesses (missing directories are created)")
       ->required();
   cmd->add_option("--format", options->format, "Report: table (stderr, default) or json (stdout)")
       ->check(one_of("--format", {"table", "json"}));

@@ -24,6 +24,7 @@
 #include "sideslip/formats/maneuver_csv.hpp"
 #include "sideslip/formats/vbo_reader.hpp"
 #include "signal_guesses.hpp"
+#include "used_files.hpp"
 
 namespace sideslip::cli {
 namespace {
@@ -340,7 +341,9 @@ nlohmann::json to_json(const Inspection& in) {
 }
 
 // The same test read_maneuver_table applies (formats/vbo_reader.hpp), on the file's first bytes.
-bool is_vbo_file(const std::string& path) {
+bool is_vbo_file(const std::string& path, std::uint64_t max_bytes) {
+  // Standard input was read once already: its bytes are held (formats/data_files.hpp).
+  if (is_standard_input(path)) return looks_like_vbo(read_input_file(path, max_bytes).text);
   std::ifstream in(path, std::ios::binary);
   std::string head(4096, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -359,12 +362,15 @@ void inspect(const InspectOptions& o) {
   const ManeuverTable table = read_maneuver_table(file, config.input.max_log_bytes);
   // The vehicle's wheelbase and steering ratio scale the steering guess.
   const VehicleParams vehicle =
-      load_vehicle_file(require_input_file(config.vehicle_path, "vehicle file")).params;
+      load_vehicle_file(require_input_file(config.vehicle_path, "vehicle file",
+                                           default_vehicle_note(!o.vehicle && config.vehicle_path ==
+                                                                                  RunConfig{}.vehicle_path)))
+          .params;
 
   Inspection in;
   in.file = o.file;
   in.map_source = o.config ? "config " + *o.config : "default: CarSim names and units";
-  in.format = is_vbo_file(file) ? "VBOX .vbo" : "CSV";
+  in.format = is_vbo_file(file, config.input.max_log_bytes) ? "VBOX .vbo" : "CSV";
   in.rows = table.rows();
   in.units_row = !table.units.empty();
   in.guesses = guess_signals(table, config.columns, vehicle);
@@ -400,14 +406,15 @@ void add_inspect_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "inspect",
       "Show a log's columns, time base and column map, guess unmapped signals, draft a column map");
-  cmd->add_option("file", options->file, "Log: CSV or VBOX .vbo (recognised by content)")->required();
+  cmd->add_option("file", options->file, "Log: CSV or VBOX .vbo (recognised by content); - reads standard input")->required();
   cmd->add_option("--config", options->config,
                   "Run config JSON whose column map is checked (default: CarSim's)");
   cmd->add_option(
       "--vehicle", options->vehicle,
       "Vehicle JSON whose wheelbase and steering ratio scale the steering guess (default: the config's)");
   cmd->add_option("-o,--output", options->draft,
-                  "Write a draft run config (its \"columns\" block, guesses filled in) here");
+                  "Write a draft run config (its \"columns\" block, guesses filled in) here (missing "
+                  "directories are created)");
   cmd->add_option("--format", options->format, "Output: table (default) or json")
       ->check(one_of("--format", {"table", "json"}));
   cmd->callback([options] { inspect(*options); });

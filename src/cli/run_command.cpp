@@ -23,10 +23,12 @@
 #include "sideslip/eval/run_pipeline.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/data_files.hpp"
+#include "sideslip/formats/text_file.hpp"
 #include "sideslip/reports/run_report.hpp"
 #include "sideslip/truth/truth_source.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/units.hpp"
+#include "used_files.hpp"
 #include "whole_number_flag.hpp"
 
 namespace sideslip::cli {
@@ -101,10 +103,6 @@ RunConfig effective_config(const RunOptions& o) {
   return config;
 }
 
-VehicleParams load_vehicle(const std::string& path) {
-  return load_vehicle_file(require_input_file(path, "vehicle file")).params;
-}
-
 void run(const RunOptions& o) {
   const RunConfig config = effective_config(o);
   const nlohmann::json config_json = run_config_to_json(config);
@@ -115,14 +113,20 @@ void run(const RunOptions& o) {
   if (o.file.empty()) throw InputError("run: a maneuver file is required (sideslip run FILE.csv)");
   // A relative name not in the current directory may be one of the installed data (data_files.hpp).
   const std::string file = locate_input_file(o.file);
+  const bool default_vehicle = !o.vehicle && config.vehicle_path == RunConfig{}.vehicle_path;
+  const std::string vehicle_file =
+      require_input_file(config.vehicle_path, "vehicle file", default_vehicle_note(default_vehicle));
+  const std::optional<std::string> config_file =
+      o.config ? std::optional<std::string>(locate_input_file(*o.config)) : std::nullopt;
   // Every file the command reads: the trace may never be one of them (formats/atomic_file.hpp).
-  std::vector<std::string> inputs = {file, locate_input_file(config.vehicle_path)};
-  if (o.config) inputs.push_back(locate_input_file(*o.config));
+  std::vector<std::string> inputs = {file, vehicle_file};
+  if (config_file) inputs.push_back(*config_file);
   for (const std::string& f : estimator_input_files(config.estimators)) inputs.push_back(f);
   std::vector<std::string> outputs;
   if (o.trace) outputs.push_back(*o.trace);
   check_output_targets(outputs, inputs);
-  const VehicleParams vehicle = load_vehicle(config.vehicle_path);
+  print_log(used_files_line("sideslip", vehicle_file, default_vehicle, config_file));
+  const VehicleParams vehicle = load_vehicle_file(vehicle_file).params;
 
   // Build the estimators first: an unknown id or bad setting is reported before any file is read.
   EstimatorSet estimators(config, vehicle);
@@ -139,7 +143,7 @@ void run(const RunOptions& o) {
   }
   for (const TimeGap& gap : truth.accepted_gaps) print_log(accepted_gap_warning(file, gap));
   print_log(fmt::format("sideslip: {}: {} rows{}, {} steps at T = {} s ({}), speed source {}, seed {}\n",
-                        file, truth.file_rows, window_note(truth.at_period, config.window), truth_at_T.size(),
+                        is_standard_input(file) ? kStandardInputName : file, truth.file_rows, window_note(truth.at_period, config.window), truth_at_T.size(),
                         config.estimators.period_s,
                         truth.at_period.method == ResampleMethod::kDecimation ? "decimated" : "interpolated",
                         to_string(resolve_speed_source(truth_at_T, config.sensors)), config.seed));
@@ -183,7 +187,7 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "Run every estimator on one maneuver file and print the errors");
   cmd->add_option("file", options->file,
                   "Maneuver file: CarSim-style CSV or VBOX .vbo (recognised by content); any log via a "
-                  "column map");
+                  "column map; - reads standard input");
   cmd->add_option("--vehicle", options->vehicle, "Vehicle JSON (default configs/vehicles/big_suv.json)");
   cmd->add_option("--config", options->config, "Run config JSON (see --print-config)");
   cmd->add_option("--noise", options->noise,
@@ -198,7 +202,8 @@ void add_run_command(CLI::App& app) {
                   "overrides estimators.ids");
   cmd->add_option("--format", options->format, "Output: table (default), json or csv")
       ->check(one_of("--format", {"table", "json", "csv"}));
-  cmd->add_option("--trace", options->trace, "Write the per-sample trace CSV here");
+  cmd->add_option("--trace", options->trace,
+                  "Write the per-sample trace CSV here (missing directories are created)");
   cmd->add_option("--from", options->from_s,
                   "Start of the time window, in the file's time (s); replaces window.start_s");
   cmd->add_option("--to", options->to_s,

@@ -15,6 +15,7 @@
 #include "console.hpp"
 #include "member_flag.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/eval/run_config.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/maneuver_csv_writer.hpp"
@@ -34,7 +35,7 @@ struct SimulateArgs {
   double mu_left = 0.0, mu_right = 0.0;
   bool mu_left_given = false, mu_right_given = false;
   double speed_kmh = 0.0;
-  std::string vehicle = "configs/vehicles/big_suv.json";
+  std::string vehicle = RunConfig{}.vehicle_path;
   std::string maneuver_config;
   double output_step_s = 0.01;
   double integration_step_s = 0.001;
@@ -58,13 +59,19 @@ void run_simulate(const SimulateArgs& args) {
   side(args.mu_right_given, args.mu_right, "--mu-right", surface.mu_right);
 
   SimulationRequest request;
-  request.vehicle = require_input_file(args.vehicle, "vehicle file");
+  const bool default_vehicle = args.vehicle == RunConfig{}.vehicle_path;
+  request.vehicle = require_input_file(
+      args.vehicle, "vehicle file", default_vehicle ? "the built-in default; --vehicle names another" : "");
   request.maneuver_config = require_input_file(
       args.maneuver_config.empty() ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
                                    : args.maneuver_config,
-      "maneuver config");
+      "maneuver config",
+      args.maneuver_config.empty() ? fmt::format("the shipped maneuver '{}'; --maneuver-config names a file", args.maneuver)
+                                   : "");
   const std::vector<std::string> inputs = {request.vehicle, request.maneuver_config};
   check_output_targets(std::vector<std::string>{args.output}, inputs);
+  print_log(fmt::format("simulate: vehicle {}{}, maneuver {}\n", shown_path(request.vehicle),
+                        default_vehicle ? " (the default)" : "", shown_path(request.maneuver_config)));
   request.mu_left = surface.mu_left;
   request.mu_right = surface.mu_right;
   request.speed_kmh = args.speed_kmh;
@@ -165,7 +172,7 @@ void add_simulate_command(CLI::App& app) {
       "p in [0, 1]: slip stiffnesses scale by (mu/mu_ref)^p (default: the vehicle file's, 0 if absent)");
   cmd->add_flag("--accelerometer-rotation-terms", args->accelerometer_rotation_terms,
                 "add the roll/pitch angular-acceleration terms (-h' roll'', +hp pitch'') to Ay_SM, Ax_SM");
-  cmd->add_option("-o,--output", args->output, "output CSV")->required();
+  cmd->add_option("-o,--output", args->output, "output CSV (missing directories are created)")->required();
   cmd->callback([args, left, right, exponent]() {
     args->mu_left_given = left->count() > 0;
     args->mu_right_given = right->count() > 0;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -16,10 +17,12 @@
 #include "estimator_input_files.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/reports/sweep_output.hpp"
 #include "sideslip/reports/sweep_output_lock.hpp"
 #include "sideslip/sweep/sweep.hpp"
 #include "sideslip/config/sweep_config.hpp"
+#include "used_files.hpp"
 #include "whole_number_flag.hpp"
 
 namespace sideslip::cli {
@@ -43,6 +46,22 @@ std::vector<std::string> sweep_input_files(const std::string& config_path, const
     if (c.simulate) {
       if (!c.simulate->vehicle.empty()) files.push_back(c.simulate->vehicle);
       if (!c.simulate->maneuver_config.empty()) files.push_back(c.simulate->maneuver_config);
+    }
+  }
+  return files;
+}
+
+// Every vehicle file the sweep's scenarios read (the estimators' and the simulated ones), as found.
+std::vector<std::string> sweep_vehicle_files(const SweepConfig& config) {
+  std::vector<std::string> files;
+  const auto add = [&files](const std::string& path) {
+    const std::string found = locate_input_file(path);
+    if (std::find(files.begin(), files.end(), found) == files.end()) files.push_back(found);
+  };
+  for (std::size_t c = 0; c < config.cases.size(); ++c) {
+    for (std::size_t g = 0; g < grid_point_count(config); ++g) {
+      add(scenario_run_config(config, c, g).vehicle_path);
+      if (const auto sim = scenario_simulation(config, c, g); sim && !sim->vehicle.empty()) add(sim->vehicle);
     }
   }
   return files;
@@ -72,6 +91,7 @@ void run_sweep_command(const SweepArgs& args) {
                                                                         options.shard.count)}
                            : sweep_output_paths(out),
                        inputs);
+  print_log(sweep_used_files_line(locate_input_file(args.config), sweep_vehicle_files(config)));
   const bool tty = isatty(fileno(stderr)) != 0;
   if (tty) {
     options.progress = [](std::size_t done, std::size_t total) {
@@ -108,7 +128,7 @@ void add_sweep_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("sweep", "Run a sweep config (cases x grid x seeds) in parallel, write tables");
   cmd->add_option("config", args->config, "Sweep config JSON (e.g. configs/paper.json)")->required();
-  cmd->add_option("--out", args->out, "Output directory (default out/<config name>)");
+  cmd->add_option("--out", args->out, "Output directory, created when missing (default out/<config name>)");
   cmd->add_option("--jobs", args->jobs, "Worker threads (default: all cores)")
       ->check(whole_number_at_least("--jobs", 1));
   cmd->add_option("--shard", args->shard,

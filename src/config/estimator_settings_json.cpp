@@ -43,7 +43,11 @@ void external_from_json(JsonObjectReader& block, const nlohmann::json& raw, Esti
       x.command.clear();
       for (const auto& arg : c) {
         if (!arg.is_string()) e->fail("command", fmt::format("expected strings, got {}", arg.type_name()));
-        x.command.push_back(arg.get<std::string>());
+        // An argument naming a file beside the config (a script) is that file; a bare program name is
+        // looked up on PATH, never beside the config.
+        const std::string written = arg.get<std::string>();
+        const bool program_on_path = x.command.empty() && written.find('/') == std::string::npos;
+        x.command.push_back(program_on_path ? written : e->path_in_file(written));
       }
       if (x.command[0].empty()) e->fail("command", "the program name is empty");
     } else if (x.command.empty()) {

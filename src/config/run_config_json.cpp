@@ -7,6 +7,7 @@
 #include "sideslip/config/estimator_settings_json.hpp"
 #include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
 #include "sideslip/units.hpp"
@@ -120,7 +121,7 @@ SensorSettings sensor_preset(const std::string& name, const std::string& what) {
 }
 
 RunConfig run_config_from_reader(JsonObjectReader& r, RunConfig c) {
-  c.vehicle_path = r.string_or("vehicle", c.vehicle_path);
+  c.vehicle_path = r.path_or("vehicle", c.vehicle_path);
   if (c.vehicle_path.empty()) r.fail("vehicle", "must name a vehicle file");
   c.seed = r.unsigned_integer_or("seed", c.seed);
   if (auto s = r.object("sensors")) c.sensors = sensors_from_json(*s, c.sensors);
@@ -145,15 +146,16 @@ RunConfig run_config_from_reader(JsonObjectReader& r, RunConfig c) {
 }
 
 RunConfig run_config_from_json(const nlohmann::json& j, const std::string& source, const std::string& path,
-                               RunConfig base) {
+                               RunConfig base, const std::string& paths_directory) {
   JsonObjectReader r(j, source, path);
+  r.look_up_paths_in(paths_directory);
   RunConfig c = run_config_from_reader(r, std::move(base));
   r.finish();
   return c;
 }
 
 RunConfig load_run_config(const std::string& path, RunConfig base) {
-  return run_config_from_json(parse_json_file(path), path, "", std::move(base));
+  return run_config_from_json(parse_json_file(path), path, "", std::move(base), config_file_directory(path));
 }
 
 nlohmann::json run_config_to_json(const RunConfig& c) {

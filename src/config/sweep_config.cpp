@@ -7,6 +7,7 @@
 #include <set>
 
 #include "sideslip/error.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/formats/message_text.hpp"
 #include "sideslip/sim/simulator.hpp"
@@ -42,7 +43,7 @@ double positive_in(JsonObjectReader& r, std::string_view key, double fallback, d
 SimulatedCase simulated_case_from_json(JsonObjectReader& r) {
   SimulatedCase s;
   s.maneuver = r.string_or("maneuver", "");
-  s.maneuver_config = r.string_or("maneuver_config", "");
+  s.maneuver_config = r.path_or("maneuver_config", "");
   if (s.maneuver.empty() && s.maneuver_config.empty())
     r.fail("maneuver", "name a maneuver (dlc, slalom, ...) or a maneuver_config file");
   if (r.has("surface")) {
@@ -62,7 +63,7 @@ SimulatedCase simulated_case_from_json(JsonObjectReader& r) {
     r.fail("integration_step_s", why);
   if (const std::string why = sim::output_step_problem(s.output_step_s, s.integration_step_s); !why.empty())
     r.fail("output_step_s", why);
-  s.vehicle = r.string_or("vehicle", "");
+  s.vehicle = r.path_or("vehicle", "");
   if (r.has("vehicle") && s.vehicle.empty())
     r.fail("vehicle", "must name a vehicle file (or leave the key out)");
   if (r.has("vehicle_simulation_patch")) {
@@ -132,8 +133,8 @@ std::string grid_value_what(const std::string& source, std::size_t axis, std::si
 }
 
 RunConfig apply_run_patch(const nlohmann::json& patch, const std::string& source, const std::string& path,
-                          RunConfig base) {
-  return run_config_from_json(patch, source, path, std::move(base));
+                          RunConfig base, const std::string& paths_directory) {
+  return run_config_from_json(patch, source, path, std::move(base), paths_directory);
 }
 
 // Calls fn(reader, path) for each element of the array at `key` (absent: nothing, unless `required`),
@@ -152,6 +153,7 @@ void for_each_object(JsonObjectReader& parent, std::string_view key, bool requir
     if (!array[i].is_object())
       throw InputError(fmt::format("{}: key '{}': expected an object", parent.source(), path));
     JsonObjectReader element(array[i], parent.source(), path);
+    element.look_up_paths_in(parent.paths_directory());
     fn(element, path);
     element.finish();
   }
@@ -188,10 +190,13 @@ static std::string file_name_component_problem(const std::string& name) {
   return {};
 }
 
-SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& source) {
+SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& source,
+                                   const std::string& paths_directory) {
   if (!j.is_object()) throw InputError(fmt::format("{}: a sweep config is a JSON object", source));
   JsonObjectReader r(j, source);
+  r.look_up_paths_in(paths_directory);
   SweepConfig c;
+  c.paths_directory = paths_directory;
   c.name = r.string_or("name", std::filesystem::path(source).stem().string());
   // The name becomes the directory out/<name>: one plain file-name component, so it cannot leave out/
   // (`--out` is the way to write elsewhere).
@@ -212,12 +217,12 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
     sc.name = cr.string("name");
     if (sc.name.empty() || !names.insert(sc.name).second)
       cr.fail("name", fmt::format("case names must be unique and non-empty ('{}')", sc.name));
-    sc.file = cr.string_or("file", "");
+    sc.file = cr.path_or("file", "");
     if (auto sim = cr.object("simulate")) sc.simulate = simulated_case_from_json(*sim);
     if (cr.has("run")) {
       sc.run_patch = cr.value("run");
       // Validated here, so that a bad key is reported before any run.
-      apply_run_patch(sc.run_patch, source, path + ".run", c.run);
+      apply_run_patch(sc.run_patch, source, path + ".run", c.run, paths_directory);
     }
     if (cr.has("seeds")) sc.seeds = seed_count(cr, "seeds", c.seeds);
     cr.finish();  // a misspelt key ("fle") is the cause of a missing file: report it first
@@ -276,7 +281,8 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
           apply_simulation_value(s, axis.key, axis.values[v], what);
         }
       } else {
-        apply_run_patch(nested_object(axis.key, axis.values[v]), source, fmt::format("grid[{}]", a), c.run);
+        apply_run_patch(nested_object(axis.key, axis.values[v]), source, fmt::format("grid[{}]", a), c.run,
+                        paths_directory);
       }
     }
   }
@@ -289,7 +295,7 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
 }
 
 SweepConfig load_sweep_config(const std::string& path) {
-  return sweep_config_from_json(parse_json_file(path), path);
+  return sweep_config_from_json(parse_json_file(path), path, config_file_directory(path));
 }
 
 nlohmann::json sweep_config_to_json(const SweepConfig& c) {
@@ -350,7 +356,7 @@ RunConfig scenario_run_config(const SweepConfig& c, std::size_t case_index, std:
   const SweepCase& sc = c.cases.at(case_index);
   RunConfig run = c.run;
   if (!sc.run_patch.empty())
-    run = apply_run_patch(sc.run_patch, c.name, fmt::format("cases[{}].run", case_index), run);
+    run = apply_run_patch(sc.run_patch, c.name, fmt::format("cases[{}].run", case_index), run, c.paths_directory);
   const std::vector<nlohmann::json> values = grid_point_values(c, point);
   double noise_scale = 1.0;
   for (std::size_t a = 0; a < c.grid.size(); ++a) {
@@ -358,7 +364,8 @@ RunConfig scenario_run_config(const SweepConfig& c, std::size_t case_index, std:
     if (key == "noise_scale") {
       noise_scale = noise_scale_value(values[a], grid_value_what(c.name, a, 0));
     } else if (!is_simulation_key(key)) {
-      run = apply_run_patch(nested_object(key, values[a]), c.name, fmt::format("grid[{}]", a), run);
+      run = apply_run_patch(nested_object(key, values[a]), c.name, fmt::format("grid[{}]", a), run,
+                            c.paths_directory);
     }
   }
   run.sensors = scale_sensor_noise(run.sensors, noise_scale);

@@ -91,9 +91,47 @@ Target resolve(const std::string& given) {
   fail(given, "cannot write file", ELOOP);
 }
 
+fs::path directory_of(const std::string& path) {
+  const fs::path dir = fs::path(path).parent_path();
+  return dir.empty() ? fs::path(".") : dir;
+}
+
+// A new file's directory: the nearest part of it that exists must be a directory the process may
+// write into (its missing part is created when the file is written).
+void refuse_unless_directory_can_hold(const std::string& given, const std::string& path) {
+  for (fs::path probe = directory_of(path);; probe = directory_of(probe.string())) {
+    struct stat st {};
+    if (::stat(probe.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode))
+        throw InputError(
+            fmt::format("{}: cannot create the output directory: '{}' is not a directory", given, probe.string()));
+      if (::access(probe.c_str(), W_OK | X_OK) != 0)
+        throw InputError(fmt::format("{}: cannot write into '{}': {}", given, probe.string(), std::strerror(errno)));
+      return;
+    }
+    // ENOENT: missing, to be created; ENOTDIR: a file above it, named when the walk reaches it.
+    if (errno != ENOENT && errno != ENOTDIR) fail(given, "cannot write file", errno);
+    if (probe == "." || probe == probe.root_path()) return;
+  }
+}
+
+// Creates the missing directories above a new file (as mkdir -p).
+void make_parent_directories(const std::string& given, const std::string& path) {
+  const fs::path dir = directory_of(path);
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) return;
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("{}: cannot create the output directory '{}': {}", given, dir.string(), ec.message()));
+}
+
 // The refusals of the policy, in one place (header comment).
 void refuse_unless_writable(const std::string& given, const Target& t, std::span<const std::string> inputs) {
-  if (!t.now) return;
+  if (!t.now) {
+    refuse_unless_directory_can_hold(given, t.path);
+    return;
+  }
   const struct stat& st = *t.now;
   for (const std::string& input : inputs) {
     struct stat in {};
@@ -261,8 +299,8 @@ void write_file_atomically(const std::string& path, std::string_view content,
     stream_into(path, t.path, content);
     return;
   }
-  fs::path dir = fs::path(t.path).parent_path();
-  if (dir.empty()) dir = ".";
+  if (!t.now) make_parent_directories(path, t.path);
+  const fs::path dir = directory_of(t.path);
   remove_stale_temporaries(dir);
   // The temporary name carries the pid so that two processes writing the same target do not clash.
   const std::string temporary = temporary_name_for(t.path, static_cast<long>(::getpid()));

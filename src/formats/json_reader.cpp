@@ -1,10 +1,12 @@
 #include "sideslip/formats/json_reader.hpp"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -269,7 +271,25 @@ std::optional<JsonObjectReader> JsonObjectReader::object(std::string_view key) {
   const nlohmann::json* j = find(key);
   if (j == nullptr) return std::nullopt;
   if (!j->is_object()) fail(key, fmt::format("expected an object, got {}", type_name(*j)));
-  return JsonObjectReader(*j, source_, key_path(key));
+  JsonObjectReader child(*j, source_, key_path(key));
+  child.look_up_paths_in(paths_directory_);
+  return child;
+}
+
+std::string JsonObjectReader::path_in_file(const std::string& written) const {
+  namespace fs = std::filesystem;
+  if (paths_directory_.empty() || written.empty() || fs::path(written).is_absolute()) return written;
+  const fs::path candidate = fs::path(paths_directory_) / written;
+  struct stat info {};
+  if (::lstat(candidate.c_str(), &info) != 0) return written;
+  std::error_code error;
+  if (fs::equivalent(candidate, fs::path(written), error) && !error) return written;  // the same file
+  return candidate.lexically_normal().string();
+}
+
+std::string JsonObjectReader::path_or(std::string_view key, std::string fallback) {
+  if (!has(key)) return fallback;
+  return path_in_file(string(key));
 }
 
 void JsonObjectReader::finish() const {

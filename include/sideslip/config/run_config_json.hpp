@@ -16,12 +16,16 @@ class JsonObjectReader;
 SensorSettings sensor_preset(const std::string& name, const std::string& what);
 
 // Reads the keys present in `j` (an object at key path `path` of `source`) on top of `base`.
-// Unknown keys, wrong types and non-physical values are InputErrors naming the key path.
+// Unknown keys, wrong types and non-physical values are InputErrors naming the key path. Relative
+// paths (vehicle, an external estimator's argv) are looked up first in `paths_directory`
+// (JsonObjectReader::path_in_file; "" keeps them as written).
 RunConfig run_config_from_json(const nlohmann::json& j, const std::string& source,
-                               const std::string& path = "", RunConfig base = {});
+                               const std::string& path = "", RunConfig base = {},
+                               const std::string& paths_directory = "");
 // The same, from an open reader (for configs that embed a run config among their own keys); reads
 // only the run keys and leaves finish() to the caller.
 RunConfig run_config_from_reader(JsonObjectReader& r, RunConfig base = {});
+// A run config file: its relative paths are looked up first in its own directory.
 RunConfig load_run_config(const std::string& path, RunConfig base = {});
 
 nlohmann::json run_config_to_json(const RunConfig& config);

@@ -66,9 +66,14 @@ struct SweepConfig {
   std::vector<SweepCase> cases;
   std::vector<GridAxis> grid;
   std::vector<TableSpec> tables;  // empty: one table per case over the grid (or one of all cases)
+  // Where the relative paths of the config file (cases' files, vehicles, maneuver configs, argv, also in
+  // the cases' run patches and the grid) are looked up first: its directory ("" for the current one, or
+  // JSON not read from a file). Not part of the effective config.
+  std::string paths_directory;
 };
 
-SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& source);
+SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& source,
+                                   const std::string& paths_directory = "");
 SweepConfig load_sweep_config(const std::string& path);
 nlohmann::json sweep_config_to_json(const SweepConfig& config);
 

@@ -1,7 +1,10 @@
 #pragma once
 // Every output file of the tool goes through write_file_atomically, which applies one output-target
 // policy (docs/hardening.md "Output targets"):
-// - absent path: a new file (0644 less the umask), complete or absent;
+// - absent path: a new file (0644 less the umask), complete or absent; its missing parent directories
+//   are created (as mkdir -p) when it is written; before that, the nearest existing one must be a
+//   directory the process may write into (else refused: "cannot create the output directory: 'X' is
+//   not a directory", "cannot write into 'X': Permission denied");
 // - regular file: replaced atomically (temporary beside it, renamed over it), keeping its permission
 //   bits (and, as root, its owner);
 // - symlink: followed (to the end of the chain); its target is handled as above, the link is kept;

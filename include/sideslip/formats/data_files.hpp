@@ -12,11 +12,12 @@ namespace sideslip {
 // The data directories, in the order they are searched after the current directory:
 //   1. $SIDESLIP_DATA_DIR, when set and not empty;
 //   2. <directory of the executable>/../share/sideslip (an install moved or made with --prefix);
-//   3. the install prefix's data directory the tool was built for (CMAKE_INSTALL_FULL_DATADIR/sideslip).
+//   3. the source tree, for the binary in the build tree it was made in (./build/sideslip from anywhere);
+//   4. the install prefix's data directory the tool was built for (CMAKE_INSTALL_FULL_DATADIR/sideslip).
 // Each one appears once; directories that do not exist are kept (the message lists them as searched).
 struct DataDirectory {
   std::string path;
-  std::string origin;  // "SIDESLIP_DATA_DIR", "beside the executable", "the install prefix"
+  std::string origin;  // "SIDESLIP_DATA_DIR", "beside the executable", "the source tree", "the install prefix"
 };
 std::vector<DataDirectory> data_directories();
 
@@ -26,16 +27,30 @@ std::vector<DataDirectory> data_directories();
 std::string locate_input_file(const std::string& path);
 
 // "looked in the current directory (/tmp/x), SIDESLIP_DATA_DIR (/opt/d) and the install prefix
-// (/usr/local/share/sideslip)": for the message of a relative path that was found nowhere.
+// (/usr/local/share/sideslip)": for the message of a relative path that was found nowhere; when
+// SIDESLIP_DATA_DIR is not set, followed by how to set it.
 std::string looked_in();
 
 // locate_input_file for an input that must exist before anything runs: the path found, or InputError
-// "PATH: WHAT not found (looked in …)", e.g. WHAT = "vehicle file".
-std::string require_input_file(const std::string& path, const std::string& what);
+// "PATH: WHAT not found (NOTE; looked in …)", e.g. WHAT = "vehicle file", NOTE = "the built-in default;
+// --vehicle names another" (left out when empty).
+std::string require_input_file(const std::string& path, const std::string& what, const std::string& note = "");
+
+// The directory relative paths inside the config file `path` are looked up in first: the directory of
+// the file locate_input_file finds ("" when that is the current directory).
+std::string config_file_directory(const std::string& path);
+
+// "-": the log is read from standard input (run, identify, inspect).
+bool is_standard_input(const std::string& path);
+
+// How a file the tool read is named in its log line: the absolute, lexically normal path (the file a
+// relative name found in the current or a data directory stands for), or "standard input" for "-".
+std::string shown_path(const std::string& path);
 
 // An input file read through the lookup above: its bytes and the path they came from (for messages).
 // A relative path found nowhere gives InputError "PATH: cannot open file: No such file or directory
-// (looked in …)"; every other failure is read_text_file's (formats/text_file.hpp).
+// (looked in …)"; every other failure is read_text_file's (formats/text_file.hpp). "-" reads standard
+// input once (path "standard input"); a later read of "-" gets the same bytes.
 struct InputFile {
   std::string path;
   std::string text;

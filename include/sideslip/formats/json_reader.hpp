@@ -42,7 +42,20 @@ class JsonObjectReader {
   std::string string_or(std::string_view key, std::string fallback);
   // The raw value (any type); marks the key as known.
   const nlohmann::json& value(std::string_view key);
-  std::optional<JsonObjectReader> object(std::string_view key);  // nullopt when absent
+  std::optional<JsonObjectReader> object(std::string_view key);  // nullopt when absent (inherits the
+                                                                 // paths directory below)
+
+  // Relative paths written in a config file are looked up first in that file's directory
+  // (docs/install_and_paths.md): `directory` is it ("" for JSON not read from a file, or a file in the
+  // current directory: its paths stay as written). Readers made by object() inherit it.
+  void look_up_paths_in(std::string directory) { paths_directory_ = std::move(directory); }
+  const std::string& paths_directory() const { return paths_directory_; }
+  // A path written in this object's file: DIR/written when the file's directory DIR holds it (and it is
+  // not the same file as `written` from the current directory), else `written` unchanged (the current
+  // directory and the data directories are searched where the file is opened, formats/data_files.hpp).
+  std::string path_in_file(const std::string& written) const;
+  // string_or for a key that names a file: path_in_file of the value (the fallback as it is).
+  std::string path_or(std::string_view key, std::string fallback);
 
   // Throws InputError naming the first key that was never read.
   void finish() const;
@@ -59,6 +72,7 @@ class JsonObjectReader {
   const nlohmann::json& object_;
   std::string source_;
   std::string path_;
+  std::string paths_directory_;
   std::set<std::string, std::less<>> seen_;
 };
 

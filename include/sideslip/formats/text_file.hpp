@@ -22,4 +22,14 @@ inline constexpr std::uint64_t kMaxShardFileBytes = std::uint64_t{1} << 30;
 // "PATH: file too large: more than N bytes (…)".
 std::string read_text_file(const std::string& path, std::uint64_t max_bytes);
 
+// How standard input is named in messages ("standard input:3:5: ...").
+inline constexpr const char* kStandardInputName = "standard input";
+
+// Standard input's bytes (a pipe or a redirected file), at most `max_bytes`, under the same checks and
+// messages as read_text_file, naming it kStandardInputName; a terminal is refused (a character device).
+std::string read_standard_input(std::uint64_t max_bytes);
+
+// InputError "NAME: file too large: more than N bytes (…)": the message of every capped input.
+[[noreturn]] void fail_too_large(const std::string& name, std::uint64_t max_bytes);
+
 }  // namespace sideslip

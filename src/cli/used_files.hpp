@@ -1,0 +1,23 @@
+#pragma once
+// The first log line of a command (stderr): the vehicle file(s) and the config it actually reads, by
+// absolute path, so that a file of the same name in the current directory, in $SIDESLIP_DATA_DIR or in
+// the installed data is never taken for another (docs/install_and_paths.md).
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sideslip::cli {
+
+// "PREFIX: vehicle /abs/v.json (the default), config /abs/c.json\n"; "no config (built-in defaults)"
+// without a config. `vehicle_is_default`: the built-in default path, neither --vehicle nor the config's.
+std::string used_files_line(std::string_view prefix, const std::string& vehicle, bool vehicle_is_default,
+                            const std::optional<std::string>& config);
+
+// The note of a missing vehicle file that nobody named: "the built-in default; …" (empty otherwise).
+std::string default_vehicle_note(bool vehicle_is_default);
+
+// "sweep: config /abs/s.json, vehicle /abs/v.json\n" ("vehicles A, B" when the cases use several).
+std::string sweep_used_files_line(const std::string& config, const std::vector<std::string>& vehicles);
+
+}  // namespace sideslip::cli
