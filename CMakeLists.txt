@@ -67,12 +67,26 @@ file(GLOB SIDESLIP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*
 add_executable(sideslip ${SIDESLIP_CLI_SOURCES})
 target_link_libraries(sideslip PRIVATE sideslip_core CLI11::CLI11)
 
-# Install (README "Install"): the binary; configs, shipped maneuvers, measured laps (with their licence
-# notice), examples and the plot script under share/sideslip; the bash completion where bash-completion
-# looks; the documents under share/doc/sideslip.
+# Install (README "Install"): the binary, sideslip-plot (scripts/plot) and the man page; configs, shipped
+# maneuvers, measured laps (with their licence notice), examples, the README's example input and the
+# plot script under share/sideslip; the bash completion where bash-completion looks; the documents and
+# the Debian copyright file under share/doc/sideslip.
 install(TARGETS sideslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY configs data examples DESTINATION ${SIDESLIP_DATA_SUBDIR})
+# The README's first example input, under the same relative name, so its commands work installed.
+install(FILES tests/data/bicycle_sine_0p025.csv DESTINATION ${SIDESLIP_DATA_SUBDIR}/tests/data)
 install(PROGRAMS scripts/plot DESTINATION ${SIDESLIP_DATA_SUBDIR}/scripts)
+install(PROGRAMS scripts/plot DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME sideslip-plot)
+# sideslip(1), written from the built binary's help (cmake/write_man_page.cmake).
+set(SIDESLIP_MAN_PAGE ${PROJECT_BINARY_DIR}/man/sideslip.1)
+add_custom_command(OUTPUT ${SIDESLIP_MAN_PAGE}
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:sideslip> -DVERSION=${PROJECT_VERSION} -DOUTPUT=${SIDESLIP_MAN_PAGE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_man_page.cmake
+  DEPENDS sideslip ${PROJECT_SOURCE_DIR}/cmake/write_man_page.cmake
+  COMMENT "Man page sideslip.1 from the help" VERBATIM)
+add_custom_target(sideslip_man_page ALL DEPENDS ${SIDESLIP_MAN_PAGE})
+install(FILES ${SIDESLIP_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES packaging/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES scripts/sideslip-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME sideslip)
 install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
@@ -90,6 +104,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # dpkg-shlibdeps (dpkg-dev) finds the libraries it links
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-matplotlib, python3-numpy")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)  # the packaged binary without its symbol table (`cmake --install --strip` alike)
 include(CPack)
 
 if(SIDESLIP_BUILD_TESTS)

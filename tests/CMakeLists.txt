@@ -23,6 +23,7 @@ foreach(dir ${SIDESLIP_TEST_DIRS})
   if(area STREQUAL "install")  # installs this build tree into a temporary prefix and packages it
     target_compile_definitions(${area}_tests PRIVATE SIDESLIP_BUILD_DIR="${PROJECT_BINARY_DIR}"
       SIDESLIP_CMAKE_COMMAND="${CMAKE_COMMAND}" SIDESLIP_CPACK_COMMAND="${CMAKE_CPACK_COMMAND}")
+    add_dependencies(${area}_tests sideslip_man_page)  # installed with the binary
   endif()
   add_dependencies(${area}_tests sideslip)
   gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

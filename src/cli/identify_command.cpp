@@ -50,10 +50,10 @@ void identify(const IdentifyOptions& o) {
         o.config.value_or("config")));
   }
   const bool default_vehicle = !o.vehicle && config.vehicle_path == RunConfig{}.vehicle_path;
-  const std::string vehicle_path =
-      require_input_file(config.vehicle_path, "vehicle file", default_vehicle_note(default_vehicle));
   const std::optional<std::string> config_file =
       o.config ? std::optional<std::string>(locate_input_file(*o.config)) : std::nullopt;
+  const std::string vehicle_path = require_input_file(config.vehicle_path, "vehicle file",
+                                                      vehicle_note(o.vehicle.has_value(), config.vehicle_path, config_file));
   // Every file the command reads: the vehicle file it writes may never be one of them.
   std::vector<std::string> inputs = {locate_input_file(o.file), vehicle_path};
   if (config_file) inputs.push_back(*config_file);

@@ -363,8 +363,9 @@ void inspect(const InspectOptions& o) {
   // The vehicle's wheelbase and steering ratio scale the steering guess.
   const VehicleParams vehicle =
       load_vehicle_file(require_input_file(config.vehicle_path, "vehicle file",
-                                           default_vehicle_note(!o.vehicle && config.vehicle_path ==
-                                                                                  RunConfig{}.vehicle_path)))
+                                           vehicle_note(o.vehicle.has_value(), config.vehicle_path,
+                                                        o.config ? std::optional<std::string>(locate_input_file(*o.config))
+                                                                 : std::nullopt)))
           .params;
 
   Inspection in;

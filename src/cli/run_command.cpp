@@ -114,10 +114,10 @@ void run(const RunOptions& o) {
   // A relative name not in the current directory may be one of the installed data (data_files.hpp).
   const std::string file = locate_input_file(o.file);
   const bool default_vehicle = !o.vehicle && config.vehicle_path == RunConfig{}.vehicle_path;
-  const std::string vehicle_file =
-      require_input_file(config.vehicle_path, "vehicle file", default_vehicle_note(default_vehicle));
   const std::optional<std::string> config_file =
       o.config ? std::optional<std::string>(locate_input_file(*o.config)) : std::nullopt;
+  const std::string vehicle_file = require_input_file(config.vehicle_path, "vehicle file",
+                                                      vehicle_note(o.vehicle.has_value(), config.vehicle_path, config_file));
   // Every file the command reads: the trace may never be one of them (formats/atomic_file.hpp).
   std::vector<std::string> inputs = {file, vehicle_file};
   if (config_file) inputs.push_back(*config_file);

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
+
+#include "sideslip/eval/run_config.hpp"
 
 #include "sideslip/formats/data_files.hpp"
 
@@ -14,8 +17,13 @@ std::string used_files_line(std::string_view prefix, const std::string& vehicle,
                      config ? "config " + shown_path(*config) : std::string("no config (built-in defaults)"));
 }
 
-std::string default_vehicle_note(bool vehicle_is_default) {
-  return vehicle_is_default ? "the built-in default; --vehicle or the config's 'vehicle' names another" : "";
+std::string vehicle_note(bool from_flag, const std::string& vehicle_path, const std::optional<std::string>& config) {
+  if (from_flag) return "";
+  if (vehicle_path == RunConfig{}.vehicle_path)
+    return "the built-in default; --vehicle or the config's 'vehicle' names another";
+  if (!config || std::filesystem::path(vehicle_path).is_absolute()) return "";
+  return fmt::format("named by the config, not beside it ({})",
+                     shown_path(std::filesystem::path(*config).parent_path().string()));
 }
 
 std::string sweep_used_files_line(const std::string& config, const std::vector<std::string>& vehicles) {

@@ -14,8 +14,9 @@ namespace sideslip::cli {
 std::string used_files_line(std::string_view prefix, const std::string& vehicle, bool vehicle_is_default,
                             const std::optional<std::string>& config);
 
-// The note of a missing vehicle file that nobody named: "the built-in default; …" (empty otherwise).
-std::string default_vehicle_note(bool vehicle_is_default);
+// The note of a missing vehicle file: "the built-in default; …" when nobody named it, "named by the
+// config, not beside it (DIR)" when the config did; empty for --vehicle.
+std::string vehicle_note(bool from_flag, const std::string& vehicle_path, const std::optional<std::string>& config);
 
 // "sweep: config /abs/s.json, vehicle /abs/v.json\n" ("vehicles A, B" when the cases use several).
 std::string sweep_used_files_line(const std::string& config, const std::vector<std::string>& vehicles);

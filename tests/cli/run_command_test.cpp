@@ -147,12 +147,8 @@ TEST_F(RunCommand, CsvFormatAndTraceFile) {
   EXPECT_NEAR(max_abs, nlohmann::json::parse(csv.out)["results"][2]["max_abs_deg"].get<double>(), 1e-6);
 }
 
-TEST_F(RunCommand, DefaultVehicleIsRelativeToTheCurrentDirectory) {
-  EXPECT_EQ(sideslip("run '" + kFile01 + "'", kSourceDir).code, 0);
-  const Outcome o = sideslip("run '" + kFile01 + "'", dir_.string());
-  EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.err.find("configs/vehicles/big_suv.json: vehicle file not found"), std::string::npos) << o.err;
-}
+// The default vehicle from another directory: tests/cli/paths_and_outputs_test.cpp (the build-tree
+// binary reads the source tree's), tests/install (an installed or copied binary).
 
 // Every class of bad input: exit 2, the message names the file and line/column (or the column or key).
 TEST_F(RunCommand, BadInputMissingRequiredColumn) {

@@ -382,11 +382,31 @@ const std::vector<BadInput>& catalogue() {
        "subcommand is required"},
       {"FlagRunWithoutFile", [](const ScratchDir&) { return std::vector<std::string>{"run"}; },
        "a maneuver file is required"},
-      {"FlagTraceIntoMissingDirectory",
+      // Missing directories of an output are created; a file where a directory must be is refused first.
+      {"FlagTraceUnderAFile",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"run", kGoodCsv, "--trace", (d / "no" / "such" / "t.csv").string()};
+         return std::vector<std::string>{"run", kGoodCsv, "--trace",
+                                         (fs::path(file(d, "f.txt", "x")) / "such" / "t.csv").string()};
        },
-       "t\\.csv: cannot write file: No such file or directory"},
+       "t\\.csv: cannot create the output directory: '.*/f\\.txt' is not a directory"},
+      {"SimulateOutputUnderAFile",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"simulate", "--maneuver", "dlc", "--speed-kmh", "60", "-o",
+                                         (fs::path(file(d, "f.txt", "x")) / "s.csv").string()};
+       },
+       "s\\.csv: cannot create the output directory: '.*/f\\.txt' is not a directory"},
+      {"SweepOutUnderAFile",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"sweep", kSourceDir + "/configs/paper.json", "--out",
+                                         (fs::path(file(d, "f.txt", "x")) / "out").string()};
+       },
+       "results\\.json: cannot create the output directory: '.*/f\\.txt' is not a directory"},
+      {"IdentifyOutputUnderAFile",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"identify", kGoodCsv, "--vehicle", kVehicle, "-o",
+                                         (fs::path(file(d, "f.txt", "x")) / "v.json").string()};
+       },
+       "v\\.json: cannot create the output directory: '.*/f\\.txt' is not a directory"},
       {"FlagVehicleMissing",
        [](const ScratchDir& d) {
          return std::vector<std::string>{"run", kGoodCsv, "--vehicle", (d / "v.json").string()};
@@ -397,7 +417,18 @@ const std::vector<BadInput>& catalogue() {
          return std::vector<std::string>{"run", kGoodCsv, "--vehicle", "configs/vehicles/no_such_car.json"};
        },
        "configs/vehicles/no_such_car\\.json: vehicle file not found \\(looked in the current directory "
-       "\\(.*\\).* and the install prefix \\(.*share/sideslip\\)\\)"},
+       "\\(.*\\).*, the source tree \\(.*\\) and the install prefix \\(.*share/sideslip\\); "
+       "SIDESLIP_DATA_DIR=DIR adds the directory holding the shipped configs/ and data/\\)"},
+      {"FlagVehicleMissingBesideItsConfig",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"run", kGoodCsv, "--config",
+                                         file(d, "c.json", R"({"vehicle": "no_such_car.json"})")};
+       },
+       "no_such_car\\.json: vehicle file not found \\(named by the config, not beside it \\(/.*\\); looked in "
+       "the current directory"},
+      {"RunFromStandardInputThatIsADevice",
+       [](const ScratchDir&) { return std::vector<std::string>{"run", "-", "--vehicle", kVehicle}; },
+       "standard input: cannot read file: is a character device, not a regular file"},
       {"FlagManeuverConfigMissingSaysWhereItLooked",
        [](const ScratchDir& d) {
          return std::vector<std::string>{"simulate",

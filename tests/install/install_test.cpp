@@ -7,7 +7,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <utility>
 
 #include "support/cli_runner.hpp"
 
@@ -131,14 +133,65 @@ TEST_F(Installed, DataDirectoryFromTheEnvironmentAndAMessageSayingWhereItLooked)
   if (fs::exists("/usr/local/share/sideslip/configs/vehicles/big_suv.json"))
     GTEST_SKIP() << "a sideslip is installed in /usr/local on this machine";
   EXPECT_EQ(missing.code, 2);
-  EXPECT_NE(missing.err.find("configs/vehicles/big_suv.json: vehicle file not found (looked in the current "
-                             "directory (" +
+  EXPECT_NE(missing.err.find("configs/vehicles/big_suv.json: vehicle file not found (the built-in default; "
+                             "--vehicle names another; looked in the current directory (" +
                              work_.string() + "), SIDESLIP_DATA_DIR (" + (work_ / "empty").string() + ")"),
             std::string::npos)
       << missing.err;
+  // Without SIDESLIP_DATA_DIR, the message says how to point the tool at its data.
+  const Shell unset = shell("'" + lone.string() + "' run data/maneuvers/dlc_high_mu.csv", work_, work_);
+  EXPECT_EQ(unset.code, 2);
+  EXPECT_NE(unset.err.find("configs/vehicles/big_suv.json: vehicle file not found (the built-in default; "
+                           "--vehicle or the config's 'vehicle' names another; looked in"),
+            std::string::npos)
+      << unset.err;
+  EXPECT_NE(unset.err.find("SIDESLIP_DATA_DIR=DIR adds the directory holding the shipped configs/ and data/)"),
+            std::string::npos)
+      << unset.err;
   EXPECT_NE(missing.err.find("beside the executable (" + (work_ / "elsewhere/share/sideslip").string() + ")"),
             std::string::npos)
       << missing.err;
+}
+
+TEST_F(Installed, TheReadmesExamplesAndTheExternalEstimatorRunFromAnyDirectory) {
+  const std::string data = (*prefix_ / "share/sideslip").string();
+  const Shell example = installed("run tests/data/bicycle_sine_0p025.csv");
+  ASSERT_EQ(example.code, 0) << example.err;
+  EXPECT_EQ(example.err.substr(0, example.err.find('\n')),
+            "sideslip: vehicle " + data + "/configs/vehicles/big_suv.json (the default), no config (built-in defaults)");
+  // The example config's argv names examples/estimators/fw_observer.py: found in the installed data.
+  const Shell external = installed("run data/maneuvers/dlc_high_mu.csv --config configs/examples/external_fw.json");
+  ASSERT_EQ(external.code, 0) << external.err;
+  EXPECT_EQ(external.err.substr(0, external.err.find('\n')),
+            "sideslip: vehicle " + data + "/configs/vehicles/big_suv.json (the default), config " + data +
+                "/configs/examples/external_fw.json");
+  EXPECT_NE(external.out.find("py_fw "), std::string::npos) << external.out;
+  const Shell fit = installed("identify tests/data/bicycle_sine_0p025.csv -o out/suv_fitted.json");
+  EXPECT_EQ(fit.code, 0) << fit.err;
+  EXPECT_TRUE(fs::is_regular_file(work_ / "out/suv_fitted.json"));
+}
+
+TEST_F(Installed, PlotIsOnThePathAndTheManPageHoldsTheHelp) {
+  const fs::path plot = *prefix_ / "bin" / "sideslip-plot";
+  ASSERT_TRUE(is_executable(plot));
+  const Shell help = shell("'" + plot.string() + "' --help", work_, work_);
+  EXPECT_EQ(help.code, 0) << help.err;
+  EXPECT_NE(help.out.find("--against KEY"), std::string::npos) << help.out;
+  // The man page: every line of the help of the tool and of each command, troff-escaped.
+  std::string page = slurp(*prefix_ / "share/man/man1/sideslip.1");
+  ASSERT_FALSE(page.empty());
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\\-", "-"}, {"\\e", "\\"}, {"\\&", ""}}) {
+    for (std::size_t at = page.find(from); at != std::string::npos; at = page.find(from, at + to.size()))
+      page.replace(at, from.size(), to);
+  }
+  for (const char* command : {"", "run", "simulate", "sweep", "merge", "identify", "inspect"}) {
+    const Shell h = installed(std::string("help ") + command);
+    ASSERT_EQ(h.code, 0) << command;
+    std::istringstream lines(h.out);
+    for (std::string line; std::getline(lines, line);)
+      EXPECT_NE(page.find(line), std::string::npos) << "sideslip help " << command << ": '" << line << "'";
+  }
+  EXPECT_TRUE(fs::is_regular_file(*prefix_ / "share/doc/sideslip/copyright"));
 }
 
 TEST_F(Installed, AFileInTheWorkingDirectoryWinsOverTheInstalledOne) {
@@ -148,6 +201,15 @@ TEST_F(Installed, AFileInTheWorkingDirectoryWinsOverTheInstalledOne) {
   const Shell s = installed("run data/maneuvers/dlc_high_mu.csv");
   EXPECT_EQ(s.code, 2);
   EXPECT_NE(s.err.find("configs/vehicles/big_suv.json:1:"), std::string::npos) << s.err;
+}
+
+TEST_F(Installed, TheLogLineNamesTheShadowingFile) {
+  fs::create_directories(work_ / "configs" / "vehicles");
+  fs::copy_file(*prefix_ / "share/sideslip/configs/vehicles/big_suv.json", work_ / "configs/vehicles/big_suv.json");
+  const Shell s = installed("run data/maneuvers/dlc_high_mu.csv");
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(s.err.substr(0, s.err.find('\n')), "sideslip: vehicle " + (work_ / "configs/vehicles/big_suv.json").string() +
+                                                   " (the default), no config (built-in defaults)");
 }
 
 TEST(DebianPackage, HoldsTheInstallUnderUsr) {
@@ -170,6 +232,18 @@ TEST(DebianPackage, HoldsTheInstallUnderUsr) {
     EXPECT_NE(contents.out.find(file), std::string::npos) << file;
   const Shell depends = shell("dpkg-deb --field '" + deb.string() + "' Depends", dir.path(), dir.path());
   EXPECT_NE(depends.out.find("libfmt"), std::string::npos) << depends.out;
+  for (const char* file : {"./usr/bin/sideslip-plot", "./usr/share/man/man1/sideslip.1",
+                           "./usr/share/doc/sideslip/copyright", "./usr/share/sideslip/tests/data/bicycle_sine_0p025.csv"})
+    EXPECT_NE(contents.out.find(file), std::string::npos) << file;
+  // The packaged binary is stripped: no symbol table.
+  const Shell x = shell("dpkg-deb -x '" + deb.string() + "' root && readelf -S root/usr/bin/sideslip", dir.path(),
+                        dir.path());
+  ASSERT_EQ(x.code, 0) << x.err;
+  EXPECT_NE(x.out.find(".text"), std::string::npos) << x.out;
+  EXPECT_EQ(x.out.find(".symtab"), std::string::npos) << "not stripped";
+  const Shell copyright = shell("cat root/usr/share/doc/sideslip/copyright", dir.path(), dir.path());
+  EXPECT_NE(copyright.out.find("Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -230,6 +230,66 @@ TEST_F(PlotScript, SweepBarChartShowsTheSeedsAndThePapersValues) {
   }
 }
 
+// Issue 28: a grid sweep's chart names its grid point, and the errors are drawn against a grid axis
+// with the paper's values marked. A small sweep: the shipped DLC and slalom at two noise scales, a
+// table compared with the paper.
+class PlotGridSweep : public PlotScript {
+ protected:
+  fs::path sweep_results() const {
+    const fs::path config = write("grid.json", R"({"name": "grid", "seeds": 3,
+      "cases": [{"name": "dlc", "file": "data/maneuvers/dlc_high_mu.csv"},
+                {"name": "slalom", "file": "data/maneuvers/slalom_high_mu.csv"}],
+      "grid": [{"key": "noise_scale", "values": [0.5, 1, 2]}],
+      "tables": [{"title": "high", "paper_table": 1, "rows": [{"label": "DLC", "case": "dlc"},
+                                                              {"label": "slalom", "case": "slalom"}]}]})");
+    const auto o = sideslip("sweep '" + config.string() + "' --jobs 2 --out '" + (dir_ / "grid").string() + "'");
+    EXPECT_EQ(o.code, 0) << o.err;
+    return dir_ / "grid" / "results.json";
+  }
+};
+
+TEST_F(PlotGridSweep, TheBarChartNamesItsGridPointAndItsNoise) {
+  const fs::path results = sweep_results();
+  const Result first = plot("--format svg --bars '" + results.string() + "' --out '" + dir_.string() + "'");
+  ASSERT_EQ(first.code, 0) << first.err;
+  std::string svg = slurp(dir_ / "errors_bar.svg");
+  EXPECT_NE(svg.find("grid point 0 of 0-2: noise_scale=0.5 (the first; --grid-point chooses)"), std::string::npos);
+  // The noise the runs had: the config's σ × 0.5.
+  EXPECT_NE(svg.find("noise σ gyro 0.1 deg/s, acc 0.03 m/s², steer 0.05 deg"), std::string::npos);
+  const Result chosen =
+      plot("--format svg --grid-point noise_scale=2 --bars '" + results.string() + "' --out '" + dir_.string() + "'");
+  ASSERT_EQ(chosen.code, 0) << chosen.err;
+  svg = slurp(dir_ / "errors_bar.svg");
+  EXPECT_NE(svg.find("grid point 2 of 0-2: noise_scale=2"), std::string::npos);
+  EXPECT_EQ(svg.find("the first;"), std::string::npos);
+  EXPECT_NE(svg.find("noise σ gyro 0.4 deg/s"), std::string::npos);
+}
+
+TEST_F(PlotGridSweep, ErrorsAgainstAGridAxisWithThePapersValueAtItsNoise) {
+  const fs::path results = sweep_results();
+  const Result r = plot("--format svg --against noise_scale --bars '" + results.string() + "' --out '" +
+                        dir_.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, (dir_ / "errors_vs_noise_scale.svg").string() + "\n");
+  EXPECT_FALSE(fs::exists(dir_ / "errors_bar.svg"));  // --against draws its figure only
+  const std::string svg = slurp(dir_ / "errors_vs_noise_scale.svg");
+  ASSERT_TRUE(is_svg(svg));
+  EXPECT_NE(svg.find("|β̂ − β| against noise_scale, mean across 3 seeds (base seed 1) ± 95 % CI"), std::string::npos);
+  for (const char* words : {"dlc: max", "slalom: mean", "Proposed (EKF), paper", "Aoki, paper", "at noise_scale 1"})
+    EXPECT_NE(svg.find(words), std::string::npos) << words;
+}
+
+TEST_F(PlotGridSweep, BadGridChoicesAreOneLine) {
+  const fs::path results = sweep_results();
+  const std::string bars = " --bars '" + results.string() + "' --out '" + dir_.string() + "'";
+  expect_bad_input("--grid-point 7" + bars, "--grid-point 7: the sweep has 3 grid points (0 to 2)");
+  expect_bad_input("--grid-point noise_scale=3" + bars, "noise_scale=3 is not one of its values (0.5, 1, 2)");
+  expect_bad_input("--grid-point mu=1" + bars, "no grid axis 'mu' (axes: noise_scale)");
+  expect_bad_input("--against mu" + bars, "--against: no grid axis 'mu' (axes: noise_scale)");
+  expect_bad_input("--against noise_scale", "--against and --grid-point need --bars RESULTS.json");
+  EXPECT_FALSE(fs::exists(dir_ / "errors_bar.png"));
+}
+
 TEST_F(PlotScript, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("'" + (dir_ / "absent.csv").string() + "'", "absent.csv: no such file");
   write("notrace.csv", "a,b\n1,2\n");
