@@ -76,7 +76,8 @@ Target resolve(const std::string& given) {
     }
     struct stat st {};
     if (::lstat(t.path.c_str(), &st) != 0) {
-      if (errno == ENOENT) return t;
+      // ENOTDIR: a file where a directory of the path must be (named by the directory check).
+      if (errno == ENOENT || errno == ENOTDIR) return t;
       fail(given, "cannot write file", errno);
     }
     if (!S_ISLNK(st.st_mode)) {

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "support/cli_runner.hpp"
 
@@ -100,9 +101,9 @@ TEST_F(Paths, EveryOutputsMissingDirectoriesAreCreated) {
 
 TEST_F(Paths, AnOutputUnderAFileIsRefusedBeforeAnyWork) {
   write("file.txt", "x");
-  for (const std::string args :
-       {"run '" + kBicycle + "' --trace file.txt/t/x.csv", "simulate --maneuver dlc --speed-kmh 60 -o file.txt/x.csv",
-        "sweep configs/paper.json --out file.txt/out"}) {
+  for (const std::string& args : std::vector<std::string>{"run '" + kBicycle + "' --trace file.txt/t/x.csv",
+                                                         "simulate --maneuver dlc --speed-kmh 60 -o file.txt/x.csv",
+                                                         "sweep configs/paper.json --out file.txt/out"}) {
     const Outcome o = sideslip(args, dir_);
     EXPECT_EQ(o.code, 2) << args;
     // One line: the refusal, before the run's log of its file and before any simulation.
