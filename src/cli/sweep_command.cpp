@@ -58,8 +58,17 @@ std::vector<std::string> sweep_vehicle_files(const SweepConfig& config) {
     const std::string found = locate_input_file(path);
     if (std::find(files.begin(), files.end(), found) == files.end()) files.push_back(found);
   };
+  // Only a grid axis of key "vehicle" changes it: its values, the other axes at their first (the grid may
+  // be far too large to walk; the run count is checked later).
+  std::vector<std::size_t> points = {0};
+  std::size_t stride = 1;
+  for (std::size_t a = config.grid.size(); a-- > 0;) {
+    if (config.grid[a].key == "vehicle")
+      for (std::size_t v = 1; v < config.grid[a].values.size(); ++v) points.push_back(v * stride);
+    stride *= config.grid[a].values.size();
+  }
   for (std::size_t c = 0; c < config.cases.size(); ++c) {
-    for (std::size_t g = 0; g < grid_point_count(config); ++g) {
+    for (const std::size_t g : points) {
       add(scenario_run_config(config, c, g).vehicle_path);
       if (const auto sim = scenario_simulation(config, c, g); sim && !sim->vehicle.empty()) add(sim->vehicle);
     }

@@ -530,7 +530,7 @@ TEST(StandardStreams, AClosedOrFullStderrNeverAbortsAndKeepsTheExitCode) {
       {"run /nonexistent.csv", 2},
       {"run '" + kGoodCsv + "' --vehicle '" + kVehicle + "' --bogus", 2},
       {"sweep /nonexistent.json", 2},
-      {"simulate --maneuver dlc --speed-kmh 80 -o /nonexistent_dir/x.csv", 2},
+      {"simulate --maneuver dlc --speed-kmh 80 -o '" + kGoodCsv + "/x.csv'", 2},  // a file in the way
       {"merge /nonexistent_dir", 2},
       {"run '" + kGoodCsv + "' --vehicle '" + kVehicle + "'",
        0},  // the info line on stderr is lost, not fatal
