@@ -122,7 +122,8 @@ TEST(SimulateCommand, ExitCodes) {
             2);
   EXPECT_EQ(
       run_cli(fmt::format("--maneuver dlc --mu high --speed-kmh 60 --output-step-s 0.0125 -o '{}'", out)), 2);
-  EXPECT_EQ(run_cli("--maneuver dlc --mu high --speed-kmh 60 -o /nonexistent-dir/x.csv"), 2);
+  // A missing directory is created; a file where a directory must be is refused.
+  EXPECT_EQ(run_cli(fmt::format("--maneuver dlc --mu high --speed-kmh 60 -o '{}/x.csv'", out)), 2);
   EXPECT_EQ(run_cli(fmt::format("--maneuver dlc --mu split --mu-left 0 --speed-kmh 60 -o '{}'", out)), 2);
   EXPECT_EQ(run_cli(fmt::format("--maneuver dlc --mu-left 0.3 --mu-right 0.9 --speed-kmh 60 -o '{}'", out)),
             0);
