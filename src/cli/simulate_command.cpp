@@ -13,10 +13,12 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "member_flag.hpp"
+#include "used_files.hpp"
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/eval/replay_validation.hpp"
+#include "sideslip/eval/run_config.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/closest_names.hpp"
 #include "sideslip/formats/data_files.hpp"
@@ -38,7 +40,7 @@ struct SimulateArgs {
   double mu_left = 0.0, mu_right = 0.0;
   bool mu_left_given = false, mu_right_given = false;
   double speed_kmh = 0.0;
-  std::string vehicle = "configs/vehicles/big_suv.json";
+  std::string vehicle = RunConfig{}.vehicle_path;
   std::string maneuver_config;
   double output_step_s = 0.01;
   double integration_step_s = 0.001;
@@ -106,6 +108,8 @@ void run_replay(const SimulateArgs& args) {
   std::vector<std::string> inputs = {request.log.path, request.vehicle};
   if (args.config) inputs.push_back(config_path);
   check_output_targets(std::vector<std::string>{args.output}, inputs);
+  print_log(used_files_line("simulate", request.vehicle, !args.vehicle_given && config.vehicle_path == RunConfig{}.vehicle_path,
+                            args.config ? std::optional<std::string>(config_path) : std::nullopt));
 
   const SimulationNames names;
   const ReplayedTruth replayed = replay(request, names);
@@ -142,13 +146,19 @@ void run_simulate(const SimulateArgs& args) {
   side(args.mu_right_given, args.mu_right, "--mu-right", surface.mu_right);
 
   SimulationRequest request;
-  request.vehicle = require_input_file(args.vehicle, "vehicle file");
-  request.maneuver_config = require_input_file(args.maneuver_config.empty()
-                                                   ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
-                                                   : args.maneuver_config,
-                                               "maneuver config");
+  const bool default_vehicle = args.vehicle == RunConfig{}.vehicle_path;
+  request.vehicle = require_input_file(
+      args.vehicle, "vehicle file", default_vehicle ? "the built-in default; --vehicle names another" : "");
+  request.maneuver_config = require_input_file(
+      args.maneuver_config.empty() ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
+                                   : args.maneuver_config,
+      "maneuver config",
+      args.maneuver_config.empty() ? fmt::format("the shipped maneuver '{}'; --maneuver-config names a file", args.maneuver)
+                                   : "");
   const std::vector<std::string> inputs = {request.vehicle, request.maneuver_config};
   check_output_targets(std::vector<std::string>{args.output}, inputs);
+  print_log(fmt::format("simulate: vehicle {}{}, maneuver {}\n", shown_path(request.vehicle),
+                        default_vehicle ? " (the default)" : "", shown_path(request.maneuver_config)));
   request.mu_left = surface.mu_left;
   request.mu_right = surface.mu_right;
   request.speed_kmh = args.speed_kmh;
@@ -258,7 +268,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--to", args->to_s, "--replay: end of the replayed window (log time, s)");
   cmd->add_option("--format", args->format, "--replay: report as table (default) or json")
       ->check(one_of("--format", {"table", "json"}));
-  cmd->add_option("-o,--output", args->output, "output CSV")->required();
+  cmd->add_option("-o,--output", args->output, "output CSV (missing directories are created)")->required();
   CLI::Option* maneuver = cmd->get_option("--maneuver");
   cmd->callback([args, left, right, exponent, vehicle, maneuver, speed, maneuver_config]() {
     args->vehicle_given = vehicle->count() > 0;
