@@ -2,7 +2,7 @@
 // The first log line of a command (stderr): the vehicle file(s) and the config it actually reads, as
 // resolved (formats/data_files.hpp shown_path: relative to the current directory, or the absolute path
 // in a data directory), so that a file of the same name in the current directory, in
-// $SIDESLIP_DATA_DIR or in the installed data is never taken for another (docs/install_and_paths.md).
+// $SIDESLIP_DATA_DIR or in the installed data is never taken for another (docs/paths.md).
 #include <optional>
 #include <string>
 #include <string_view>

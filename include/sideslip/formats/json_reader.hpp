@@ -46,7 +46,7 @@ class JsonObjectReader {
                                                                  // paths directory below)
 
   // Relative paths written in a config file are looked up first in that file's directory
-  // (docs/install_and_paths.md): `directory` is it ("" for JSON not read from a file, or a file in the
+  // (docs/paths.md): `directory` is it ("" for JSON not read from a file, or a file in the
   // current directory: its paths stay as written). Readers made by object() inherit it.
   void look_up_paths_in(std::string directory) { paths_directory_ = std::move(directory); }
   const std::string& paths_directory() const { return paths_directory_; }
