@@ -64,6 +64,7 @@ void identify(const IdentifyOptions& o) {
   // The run config's input limits (input.max_log_mib, input.time_gaps) hold here as in `sideslip run`.
   const LogTruth log = read_log(log_file_spec(o.file, config), vehicle);
   for (const TimeGap& gap : log.accepted_gaps) print_log(accepted_gap_warning(o.file, gap));
+  for (const std::string& line : log.consistency_warnings) print_log(line);
   const UniformTruth truth =
       uniform_truth(log.trace, window, o.from_s || o.to_s ? "--from/--to" : "key 'window'");
   const Trace& uniform = truth.trace;

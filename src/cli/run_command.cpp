@@ -25,6 +25,7 @@
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/reports/run_report.hpp"
 #include "sideslip/truth/truth_source.hpp"
+#include "sideslip/truth/log_consistency.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/units.hpp"
 #include "whole_number_flag.hpp"
@@ -123,6 +124,9 @@ void run(const RunOptions& o) {
   if (o.trace) outputs.push_back(*o.trace);
   check_output_targets(outputs, inputs);
   const VehicleParams vehicle = load_vehicle(config.vehicle_path);
+  // Settings plausible in form but not in size (a latency of 40 s where 40 ms was meant).
+  const std::vector<std::string> settings_warnings = consistency_warnings(
+      sensor_settings_findings(config.sensors), config.input.consistency, o.config.value_or("run config"));
 
   // Build the estimators first: an unknown id or bad setting is reported before any file is read.
   EstimatorSet estimators(config, vehicle);
@@ -138,6 +142,8 @@ void run(const RunOptions& o) {
         o.config ? *o.config + ": " : std::string(), config.metrics.settling_time_s, file, scored_span_s));
   }
   for (const TimeGap& gap : truth.accepted_gaps) print_log(accepted_gap_warning(file, gap));
+  for (const std::string& line : settings_warnings) print_log(line);
+  for (const std::string& line : truth.consistency_warnings) print_log(line);
   print_log(fmt::format("sideslip: {}: {} rows{}, {} steps at T = {} s ({}), speed source {}, seed {}\n",
                         file, truth.file_rows, window_note(truth.at_period, config.window), truth_at_T.size(),
                         config.estimators.period_s,

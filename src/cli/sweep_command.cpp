@@ -85,6 +85,7 @@ void run_sweep_command(const SweepArgs& args) {
   if (options.shard.count == 1) lock.emplace(out);
   const auto start = std::chrono::steady_clock::now();
   const SweepResults results = run_sweep(config, options);
+  for (const std::string& line : results.warnings) print_log(line);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.shard.count > 1) {
     const std::string path = write_shard_output(out, results, inputs);

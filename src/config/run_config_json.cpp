@@ -7,6 +7,7 @@
 #include "sideslip/config/estimator_settings_json.hpp"
 #include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/formats/input_settings_table.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
 #include "sideslip/units.hpp"
@@ -101,14 +102,22 @@ InputLimits input_limits_from_json(JsonObjectReader& r, InputLimits limits) {
       r.fail("time_gaps", fmt::format("unknown value '{}' (known: error, accept)", v));
     }
   }
+  read_settings(r, input_settings_table(), limits);
   r.finish();
   return limits;
 }
 
 nlohmann::json input_limits_to_json(const InputLimits& limits) {
-  return {{"max_log_mib", static_cast<double>(limits.max_log_bytes) / static_cast<double>(1 << 20)},
-          {"max_time_gap_samples", limits.max_time_gap_samples},
-          {"time_gaps", limits.accept_time_gaps ? "accept" : "error"}};
+  nlohmann::json j = {{"max_log_mib", static_cast<double>(limits.max_log_bytes) / static_cast<double>(1 << 20)},
+                      {"max_time_gap_samples", limits.max_time_gap_samples},
+                      {"time_gaps", limits.accept_time_gaps ? "accept" : "error"}};
+  // The table's keys only when they differ from the default: configs and results that do not set them
+  // print as before the keys existed (results bit-identical).
+  const nlohmann::json table = settings_to_json(input_settings_table(), limits);
+  const nlohmann::json defaults = settings_to_json(input_settings_table(), InputLimits{});
+  for (const auto& [key, value] : table.items())
+    if (value != defaults.at(key)) j[key] = value;
+  return j;
 }
 
 }  // namespace

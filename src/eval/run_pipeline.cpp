@@ -9,7 +9,7 @@
 namespace sideslip {
 
 TruthAtPeriod truth_at_period(const Trace& raw, const RunConfig& config, std::string_view what) {
-  return {resample_window(raw, config.window, config.estimators.period_s, what), raw.size(), {}};
+  return {resample_window(raw, config.window, config.estimators.period_s, what), raw.size(), {}, {}};
 }
 
 EstimatorSet::EstimatorSet(const RunConfig& config, const VehicleParams& vehicle) {

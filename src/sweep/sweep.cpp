@@ -17,6 +17,7 @@
 #include "sideslip/models/single_track.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/sweep/task_tree.hpp"
+#include "sideslip/truth/log_consistency.hpp"
 #include "sideslip/truth/truth_source.hpp"
 #include "sideslip/units.hpp"
 
@@ -43,6 +44,7 @@ struct Truth {
   std::string source;
   bool spun_out = false;
   double spun_out_at_s = 0.0;
+  std::vector<std::string> consistency_warnings;  // of a log (truth/log_consistency.hpp)
 };
 
 std::string truth_key(const SweepConfig& config, const Scenario& s) {
@@ -67,7 +69,7 @@ std::string truth_key(const SweepConfig& config, const Scenario& s) {
     key["file"] = c.file;
     key["columns"] = column_map_to_json(s.run.columns);
     key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples,
-                    s.run.input.accept_time_gaps};
+                    s.run.input.accept_time_gaps, s.run.input.consistency == InputLimits::Consistency::kStrict};
   }
   return key.dump();
 }
@@ -106,9 +108,16 @@ void prepare_truth(Truth& t) {
     t.at_period = truth_at_period(simulated_trace(simulated, t.vehicle), t.run, what).at_period;
   } else {
     t.source = t.file;
-    t.at_period = read_truth(log_file_spec(t.file, t.run), t.run, t.vehicle,
-                             fmt::format("case '{}': key 'window'", t.case_name))
-                      .at_period;
+    TruthAtPeriod truth;
+    try {
+      truth = read_truth(log_file_spec(t.file, t.run), t.run, t.vehicle,
+                         fmt::format("case '{}': key 'window'", t.case_name));
+    } catch (const InputError& e) {
+      if (t.run.input.consistency != InputLimits::Consistency::kStrict) throw;
+      throw InputError(fmt::format("case '{}': {}", t.case_name, e.what()));
+    }
+    t.at_period = std::move(truth.at_period);
+    t.consistency_warnings = std::move(truth.consistency_warnings);
     // A sweep scores every run: a log without a reference belongs to `sideslip run` (estimate-only).
     if (!t.at_period.trace.has_reference()) {
       throw InputError(fmt::format(
@@ -244,6 +253,11 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     s.case_index = plan[i].case_index;
     s.grid_point = plan[i].grid_point;
     s.run = scenario_run_config(config, s.case_index, s.grid_point);
+    // Settings plausible in form but not in size (a latency of 40 s): once per distinct warning.
+    for (std::string& line : consistency_warnings(sensor_settings_findings(s.run.sensors), s.run.input.consistency,
+                                                  fmt::format("case '{}'", config.cases[s.case_index].name)))
+      if (std::find(results.warnings.begin(), results.warnings.end(), line) == results.warnings.end())
+        results.warnings.push_back(std::move(line));
     s.simulation = scenario_simulation(config, s.case_index, s.grid_point);
     const std::string key = truth_key(config, s);
     auto [it, inserted] = truth_index.emplace(key, truths.size());
@@ -323,6 +337,8 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
           run_one(d - scenario_list.size());
         }
       });
+  for (Truth& t : truths)
+    for (std::string& line : t.consistency_warnings) results.warnings.push_back(std::move(line));
   return results;
 }
 

@@ -10,6 +10,7 @@
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/signals/resample.hpp"
+#include "sideslip/truth/log_consistency.hpp"
 #include "sideslip/units.hpp"
 
 namespace sideslip {
@@ -49,6 +50,8 @@ LogTruth log_from_table(const ManeuverTable& table, const LogFileSpec& spec, con
   LogTruth out;
   out.trace = trace_from_table(table, spec.columns, vehicle, spec.input, &out.accepted_gaps);
   out.file_rows = out.trace.size();
+  out.consistency_warnings =
+      consistency_warnings(log_consistency_findings(out.trace, vehicle), spec.input.consistency, spec.path);
   return out;
 }
 
@@ -68,6 +71,7 @@ TruthAtPeriod read_truth(const LogFileSpec& spec, const RunConfig& run, const Ve
   LogTruth log = read_log(spec, vehicle);
   TruthAtPeriod truth = truth_at_period(log.trace, run, what);
   truth.accepted_gaps = std::move(log.accepted_gaps);
+  truth.consistency_warnings = std::move(log.consistency_warnings);
   return truth;
 }
 

@@ -32,6 +32,7 @@ struct TruthAtPeriod {
   WindowedTrace at_period;
   std::size_t file_rows = 0;           // samples of the whole log before resampling
   std::vector<TimeGap> accepted_gaps;  // holes bridged because input.time_gaps is "accept"
+  std::vector<std::string> consistency_warnings;  // lines for stderr (truth/log_consistency.hpp)
 };
 
 // A trace in SI units (a log read, or a simulated table; truth/truth_source.hpp loads both) cut to

@@ -61,6 +61,9 @@ struct SweepResults {
   std::vector<RunRecord> runs;             // ascending run index
   std::vector<ScenarioSummary> scenarios;  // ascending scenario index (those this shard ran)
   std::string source;                      // the shard file it was read from, for messages ("" otherwise)
+  // Lines for stderr: failed consistency checks of the logs and settings (truth/log_consistency.hpp).
+  // Not written to any file.
+  std::vector<std::string> warnings;
 };
 
 // The JSON object of a scenario's facts (results.json "scenarios", shard files).

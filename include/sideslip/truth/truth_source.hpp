@@ -33,6 +33,9 @@ struct LogTruth {
   Trace trace;
   std::size_t file_rows = 0;           // samples of the whole log
   std::vector<TimeGap> accepted_gaps;  // holes bridged because input.time_gaps is "accept"
+  // The warning lines of its failed consistency checks (truth/log_consistency.hpp); with
+  // input.consistency strict a failed check is an InputError instead.
+  std::vector<std::string> consistency_warnings;
 };
 // Reads spec.path within spec.input (InputError naming file, line and column).
 LogTruth read_log(const LogFileSpec& spec, const VehicleParams& vehicle);
