@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <span>
@@ -18,6 +19,7 @@
 #include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/estimators/estimator_settings_table.hpp"
 #include "sideslip/estimators/fusion_settings_table.hpp"
+#include "sideslip/formats/input_settings_table.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
 
 namespace sideslip::architecture {
@@ -92,6 +94,21 @@ void for_each_section(Fn&& fn) {
      "fusion_settings.hpp` says where each default comes from. Besides each key's bounds, `min_friction` ≤ "
      "`initial_friction` ≤ `max_friction` and `min_cornering_scale` ≤ 1 ≤ `max_cornering_scale`.",
      fusion_settings_table(), defaults.estimators.fusion);
+  fn("input",
+     "The maneuver log (`include/sideslip/formats/input_limits.hpp`). The block's keys `max_log_mib`, "
+     "`max_time_gap_samples` and `time_gaps` are the README's (section \"Config\"); `consistency` is printed "
+     "by `--print-config` only when it is not the default.",
+     input_settings_table(), defaults.input);
+}
+
+// Keys a block reads beside its table (older keys the README's Config table documents), and the table
+// keys printed only when set (so that configs and results that do not set them print as before).
+const std::map<std::string, std::set<std::string>> kKeysBesideTheTable = {
+    {"input", {"max_log_mib", "max_time_gap_samples", "time_gaps"}}};
+RunConfig config_printing_every_table_key() {
+  RunConfig c;
+  c.input.consistency = InputLimits::Consistency::kStrict;
+  return c;
 }
 
 std::string config_reference_markdown() {
@@ -146,7 +163,7 @@ TEST(ConfigReference, TheCommittedPageIsWhatTheSettingsTablesGive) {
 // table, none documented that the config lacks.
 TEST(ConfigReference, EachSectionListsTheKeysThePrintedConfigHas) {
   const std::string page = read_text(kRoot / kPage);
-  const nlohmann::json printed = run_config_to_json(RunConfig{});
+  const nlohmann::json printed = run_config_to_json(config_printing_every_table_key());
   for_each_section([&](std::string_view section, std::string_view, auto, const auto&) {
     std::set<std::string> listed;
     const std::string prefix = fmt::format("| `{}.", section);
@@ -160,10 +177,25 @@ TEST(ConfigReference, EachSectionListsTheKeysThePrintedConfigHas) {
     std::string pointer = fmt::format("/{}", section);
     std::replace(pointer.begin(), pointer.end(), '.', '/');
     std::set<std::string> keys;
-    for (const auto& [key, value] : printed.at(nlohmann::json::json_pointer(pointer)).items())
+    const auto beside = kKeysBesideTheTable.find(std::string(section));
+    for (const auto& [key, value] : printed.at(nlohmann::json::json_pointer(pointer)).items()) {
+      if (beside != kKeysBesideTheTable.end() && beside->second.contains(key)) continue;
       if (!value.is_object() && !value.is_array()) keys.insert(key);
+    }
     EXPECT_EQ(listed, keys) << section;
   });
+}
+
+// The keys read beside a table are printed and documented in the README's Config table.
+TEST(ConfigReference, KeysBesideATableArePrintedAndInTheReadme) {
+  const std::string readme = read_text(kRoot / "README.md");
+  const nlohmann::json printed = run_config_to_json(RunConfig{});
+  for (const auto& [section, keys] : kKeysBesideTheTable) {
+    for (const std::string& key : keys) {
+      EXPECT_TRUE(printed.at(section).contains(key)) << section << "." << key;
+      EXPECT_NE(readme.find(fmt::format("| `{}.{}` |", section, key)), std::string::npos) << section << "." << key;
+    }
+  }
 }
 
 // One source: the README's Config table links to a generated section instead of listing its keys.

@@ -1,0 +1,162 @@
+// Issue 27 class 4 through the real executable: a log that contradicts itself (a units row that lies, a
+// steer in rad with no units row, a wheel radius off, one column mapped to ax and ay) and sensor settings
+// implausible in size each run with a warning on stderr naming the signals and the likely mistake, and
+// with `input.consistency: strict` are one error (exit 2, nothing on stdout, nothing written). The shipped
+// logs pass the same checks (tests/truth/log_consistency_test.cpp).
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bad_input_check.hpp"
+#include "support/cli_runner.hpp"
+
+namespace sideslip::testing {
+namespace {
+
+const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
+// A units row: s, km/h, km/h, deg, deg/s, g, g, deg, deg, deg, rpm × 4.
+const std::string kWithUnits = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
+// No units row (CarSim's default units: km/h, deg, deg/s, g, rpm).
+const std::string kNoUnits = kSourceDir + "/data/maneuvers/dlc_high_mu.csv";
+
+// `csv` with the values of the named columns multiplied by `factor` (the header, a units row and
+// comment lines are kept).
+std::string scaled_columns(const std::string& csv, const std::vector<std::string>& columns, double factor) {
+  std::istringstream in(csv);
+  std::string line, out;
+  std::vector<bool> scaled;
+  bool header = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cells_in(line);
+    for (std::string c; std::getline(cells_in, c, ',');) cells.push_back(c);
+    if (header) {
+      for (const std::string& c : cells) {
+        const std::string name = c.substr(c.find_first_not_of(' '));
+        scaled.push_back(std::find(columns.begin(), columns.end(), name) != columns.end());
+      }
+      header = false;
+    } else if (!cells.empty() && (std::isdigit(static_cast<unsigned char>(cells[0][0])) != 0 || cells[0][0] == '-')) {
+      for (std::size_t i = 0; i < cells.size() && i < scaled.size(); ++i)
+        if (scaled[i]) cells[i] = fmt::format("{:.9g}", std::stod(cells[i]) * factor);
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+    out += "\n";
+  }
+  return out;
+}
+
+struct Contradiction {
+  std::string name;
+  // Writes the files into the scratch dir; returns the arguments of `sideslip run` but the config.
+  std::function<std::vector<std::string>(const ScratchDir&)> make;
+  std::string config_json;  // the run config's own keys ("" none), merged with the strict setting
+  std::string warning;      // a regex the warning (and the strict error) must contain
+};
+
+void PrintTo(const Contradiction& c, std::ostream* os) { *os << c.name; }
+
+const double kRadPerDeg = 3.14159265358979323846 / 180.0;
+
+const std::vector<Contradiction>& contradictions() {
+  static const std::vector<Contradiction> cases = {
+      {"VxInMpsUnderKmh",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"Vx", "Vy"}, 1.0 / 3.6)),
+                                         "--vehicle", kVehicle};
+       },
+       "", "Vx looks like m/s labelled km/h: the wheel speeds agree with Vx × 3\\.6"},
+      {"YawRateInRadPerSecondUnderDegPerSecond",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"AVz"}, kRadPerDeg)),
+                                         "--vehicle", kVehicle};
+       },
+       "", "ay against r·vx: .*the yaw rate looks like rad/s labelled deg/s"},
+      {"AccelerationsInMps2UnderG",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{
+             file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"Ax", "Ay"}, 9.80665)), "--vehicle", kVehicle};
+       },
+       "", "ay against r·vx: .*ay looks like m/s² labelled g"},
+      {"SteerInRadWithoutAUnitsRow",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{
+             file(d, "log.csv", scaled_columns(slurp(kNoUnits), {"Steer_L1", "Steer_R1"}, kRadPerDeg)), "--vehicle",
+             kVehicle};
+       },
+       "", "steer against r·L/vx in mild driving: .*the steer looks like rad read as deg"},
+      {"WheelRadius3p8TimesTheLogs",
+       [](const ScratchDir& d) {
+         std::string v = slurp(kVehicle);
+         const std::size_t at = v.find("\"wheel_radius_m\"");
+         const std::size_t colon = v.find(':', at), end = v.find_first_of(",}\n", colon);
+         const double radius = std::stod(v.substr(colon + 1, end - colon - 1));
+         v.replace(colon + 1, end - colon - 1, fmt::format(" {}", radius * 3.8));
+         return std::vector<std::string>{kWithUnits, "--vehicle", file(d, "v.json", v)};
+       },
+       "", "wheel_radius_m \\([0-9.]+ m\\) looks 3\\.8× too large for this log's wheels"},
+      {"AxAndAyMappedToOneColumn",
+       [](const ScratchDir&) { return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle}; },
+       "\"columns\": {\"ax\": {\"column\": \"Ay\"}}", "ax and ay hold the same values at every sample"},
+      {"LatencyOf40Seconds",
+       [](const ScratchDir&) { return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle}; },
+       "\"sensors\": {\"yaw_rate_latency_s\": 40}", "key 'sensors\\.yaw_rate_latency_s': 40 s .*40 ms is 0\\.04 s"},
+      {"JitterOf2Seconds",
+       [](const ScratchDir&) { return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle}; },
+       "\"sensors\": {\"sample_time_jitter_s\": 2}", "key 'sensors\\.sample_time_jitter_s': 2 s"},
+  };
+  return cases;
+}
+
+class SelfContradictingLog : public ::testing::TestWithParam<Contradiction> {};
+
+std::vector<std::string> with_config(std::vector<std::string> args, const ScratchDir& d, const std::string& keys,
+                                     bool strict) {
+  std::string json = "{" + keys;
+  if (strict) json += std::string(keys.empty() ? "" : ", ") + "\"input\": {\"consistency\": \"strict\"}";
+  json += "}";
+  args.insert(args.begin(), "run");
+  args.push_back("--config");
+  args.push_back(file(d, strict ? "strict.json" : "warn.json", json));
+  return args;
+}
+
+TEST_P(SelfContradictingLog, IsAWarningNamingTheMistake) {
+  const Contradiction& c = GetParam();
+  const ScratchDir dir(c.name + "_warn");
+  const Outcome o = run_sideslip(with_config(c.make(dir), dir, c.config_json, false), dir.path());
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_FALSE(o.out.empty());
+  EXPECT_TRUE(contains_regex(o.err, "sideslip: warning: [^\n]*" + c.warning +
+                                        "[^\n]*\\(input\\.consistency: strict makes this an error\\)"))
+      << "expected /" << c.warning << "/ in a warning:\n"
+      << o.err;
+}
+
+TEST_P(SelfContradictingLog, IsAnErrorWithStrictConsistency) {
+  const Contradiction& c = GetParam();
+  expect_one_located_error(
+      {c.name, [&](const ScratchDir& d) { return with_config(c.make(d), d, c.config_json, true); },
+       "inconsistent input \\(input\\.consistency: strict\\): .*" + c.warning});
+}
+
+INSTANTIATE_TEST_SUITE_P(Issue27, SelfContradictingLog, ::testing::ValuesIn(contradictions()),
+                         [](const auto& info) { return info.param.name; });
+
+// The shipped logs run without a consistency warning, with the default config and strict alike.
+TEST(SelfContradictingLog, TheShippedLogsRunWithoutAWarning) {
+  for (const std::string& log : {kWithUnits, kNoUnits}) {
+    const ScratchDir dir("shipped");
+    const Outcome o = run_sideslip(with_config({log, "--vehicle", kVehicle}, dir, "", true), dir.path());
+    EXPECT_EQ(o.code, 0) << o.err;
+    EXPECT_EQ(o.err.find("warning"), std::string::npos) << o.err;
+  }
+}
+
+}  // namespace
+}  // namespace sideslip::testing
