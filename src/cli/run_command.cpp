@@ -164,6 +164,22 @@ void run(const RunOptions& o) {
         to_string(config.calibration.mode), calibration.start_s, calibration.end_s, calibration.samples,
         units::rad_to_deg(off.yaw_rate_rad_s), off.ax_mps2, off.ay_mps2, units::rad_to_deg(off.steer_rad)));
   }
+  // Errors of a run whose every step was invalid would read as if the estimates were exact (0.000).
+  const auto invalid = [](const Metrics& m) { return m.counts.every_step_invalid(); };
+  if (!result.metrics.empty() && std::all_of(result.metrics.begin(), result.metrics.end(), invalid)) {
+    const StepCounts& c = result.metrics.front().counts;
+    throw InputError(fmt::format(
+        "{}: no valid step to score: every scored step of every estimator was a fault ({} of {}) or below the "
+        "estimator's minimum speed ({} of {}, estimators.min_speed_mps); the errors would measure the held "
+        "initial state",
+        file, c.fault_steps, c.steps, c.low_speed_steps, c.steps));
+  }
+  for (const Metrics& m : result.metrics) {
+    if (invalid(m))
+      print_log(fmt::format("sideslip: warning: {}: {}: every scored step was a fault or below its minimum speed: "
+                            "its errors measure the held initial state, not an estimate\n",
+                            file, m.estimator));
+  }
   if (recorder) write_file_atomically(*o.trace, recorder->to_csv(config_json), inputs);
 
   if (o.format == "json") {

@@ -153,6 +153,18 @@ void require_finite(const ManeuverTable& table, const std::vector<double>& signa
   }
 }
 
+// A sideslip angle is the angle of the velocity to the x axis: within ±180° (±π rad). A value beyond
+// (β 1e308 deg) is no angle, and scored it gave inf and 300-digit metrics.
+void require_sideslip_angle(const ManeuverTable& table, const std::vector<double>& beta_rad, std::string_view what) {
+  constexpr double kPi = 3.14159265358979323846;
+  for (std::size_t row = 0; row < beta_rad.size(); ++row) {
+    if (!(std::abs(beta_rad[row]) <= kPi)) {
+      throw InputError(fmt::format("{}:{}: {} is {:.6g} deg: a sideslip angle lies within ±180 deg",
+                                   table.source, line_of_row(table, row), what, beta_rad[row] / kPi * 180.0));
+    }
+  }
+}
+
 // Holes: a time step longer than limits.max_time_gap_samples × the median file step (the lower
 // median of the steps: robust to the holes themselves and to jitter).
 void check_time_gaps(const ManeuverTable& table, const std::vector<double>& time_s, const InputLimits& limits,
@@ -227,6 +239,7 @@ Trace trace_from_table(const ManeuverTable& table, const ColumnMap& map, const V
   auto vy = si.optional(Signal::kVy);
   auto beta = si.optional(Signal::kBeta);
   if (!vy && !beta && !no_reference) throw missing_reference_error(table, map);
+  if (beta) require_sideslip_angle(table, *beta, fmt::format("beta (column '{}')", quoted_for_message(map[Signal::kBeta].column)));
   const std::size_t n = no_reference ? 0 : t.size();
   if (!vy && !no_reference) {
     vy.emplace(n);
@@ -306,6 +319,8 @@ Trace trace_from_table(const ManeuverTable& table, const ColumnMap& map, const V
     }
     std::vector<double> beta(table.columns[index]);
     for (double& b : beta) b *= unit->to_si;  // deg → rad: a finite file value stays finite
+    require_sideslip_angle(table, beta, fmt::format("estimators.recorded.{} (column '{}')", id,
+                                                    quoted_for_message(spec.column)));
     t.recorded_beta_rad[id] = std::move(beta);
   }
   return t;

@@ -318,6 +318,16 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
       calibration = outcome.calibration;
       // No scored step (settling time ≥ the maneuver): not scored rather than zeros (docs/hardening.md).
       const bool scored = !outcome.result.metrics.empty() && outcome.result.metrics.front().counts.steps > 0;
+      // Every step invalid for every estimator (faults, or the speed below the minimum): errors of the
+      // held initial state, never scored as if they were estimates (as `sideslip run` refuses it).
+      const auto& ms = outcome.result.metrics;
+      if (scored && std::all_of(ms.begin(), ms.end(), [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
+        throw InputError(fmt::format(
+            "case '{}', seed index {}: no valid step to score: every scored step of every estimator was a fault "
+            "({} of {}) or below the estimator's minimum speed ({} of {}, estimators.min_speed_mps)",
+            config.cases[p.case_index].name, p.seed_index, ms.front().counts.fault_steps, ms.front().counts.steps,
+            ms.front().counts.low_speed_steps, ms.front().counts.steps));
+      }
       if (scored) record.metrics = std::move(outcome.result.metrics);
     }
     if (calibration.applied)

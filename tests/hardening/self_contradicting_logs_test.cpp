@@ -148,6 +148,88 @@ TEST_P(SelfContradictingLog, IsAnErrorWithStrictConsistency) {
 INSTANTIATE_TEST_SUITE_P(Issue27, SelfContradictingLog, ::testing::ValuesIn(contradictions()),
                          [](const auto& info) { return info.param.name; });
 
+// `csv` with every data cell of the named columns replaced by `value` (from data row `from_row` on).
+std::string set_columns(const std::string& csv, const std::vector<std::string>& columns, const std::string& value,
+                        std::size_t from_row = 0) {
+  std::istringstream in(csv);
+  std::string line, out;
+  std::vector<bool> set;
+  std::size_t row = 0;
+  bool header = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cells_in(line);
+    for (std::string c; std::getline(cells_in, c, ',');) cells.push_back(c);
+    if (header) {
+      for (const std::string& c : cells)
+        set.push_back(std::find(columns.begin(), columns.end(), c.substr(c.find_first_not_of(' '))) != columns.end());
+      header = false;
+    } else if (!cells.empty() && std::isdigit(static_cast<unsigned char>(cells[0][0])) != 0 && row++ >= from_row) {
+      for (std::size_t i = 0; i < cells.size() && i < set.size(); ++i)
+        if (set[i]) cells[i] = value;
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+    out += "\n";
+  }
+  return out;
+}
+
+// Values no metric may be computed from: exit 2 with one located message, never an inf, a 300-digit
+// number or a row of zeros.
+const std::vector<BadInput>& absurd_values() {
+  static const std::vector<BadInput> cases = {
+      {"TruthBeta1e308Deg",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"run", file(d, "log.csv", set_columns(slurp(kWithUnits), {"Beta"}, "1e308", 100)),
+                                         "--vehicle", kVehicle};
+       },
+       "log\\.csv:103: beta \\(column 'Beta'\\) is 1e\\+308 deg: a sideslip angle lies within ±180 deg"},
+      {"RecordedEstimateBeyond180Deg",
+       [](const ScratchDir& d) {
+         std::string csv = slurp(kWithUnits);
+         csv = set_columns(csv, {"Steer_SW"}, "400", 50);  // the recorded estimate's column, in deg
+         const std::string c = file(d, "c.json",
+                                    "{\"estimators\": {\"ids\": [\"rec\"], \"recorded\": {\"rec\": "
+                                    "{\"column\": \"Steer_SW\", \"unit\": \"deg\"}}}}");
+         return std::vector<std::string>{"run", file(d, "log.csv", csv), "--vehicle", kVehicle, "--config", c};
+       },
+       "log\\.csv:53: estimators\\.recorded\\.rec \\(column 'Steer_SW'\\) is 400 deg"},
+      {"ExternalEstimatorAnswers1e300",
+       [](const ScratchDir& d) {
+         const std::string script = file(d, "est.sh", "#!/bin/sh\nwhile read line; do echo 1e300; done\n");
+         fs::permissions(script, fs::perms::owner_all);
+         const std::string c = file(d, "c.json",
+                                    "{\"estimators\": {\"ids\": [\"x\"], \"external\": {\"x\": "
+                                    "{\"command\": [\"" + script + "\"]}}}}");
+         return std::vector<std::string>{"run", kWithUnits, "--vehicle", kVehicle, "--config", c};
+       },
+       "beta_rad 1e\\+300 is not a sideslip angle"},
+      {"EveryStepBelowTheMinimumSpeed",
+       [](const ScratchDir& d) {
+         const std::string csv = set_columns(slurp(kWithUnits),
+                                             {"Vx", "Vy", "Beta", "AVy_L1", "AVy_R1", "AVy_L2", "AVy_R2"}, "0");
+         return std::vector<std::string>{"run", file(d, "log.csv", csv), "--vehicle", kVehicle,
+                                         "--trace", (d / "trace.csv").string()};
+       },
+       "log\\.csv: no valid step to score: every scored step of every estimator was a fault \\(0 of 201\\) or "
+       "below the estimator's minimum speed \\(201 of 201"},
+      {"EveryStepBelowTheMinimumSpeedInASweep",
+       [](const ScratchDir& d) {
+         const std::string csv = set_columns(slurp(kWithUnits), {"Vx", "Vy", "Beta", "AVy_L1", "AVy_R1", "AVy_L2", "AVy_R2"}, "0");
+         const std::string log = file(d, "log.csv", csv);
+         const std::string c = file(d, "s.json", "{\"seeds\": 1, \"cases\": [{\"name\": \"stop\", \"file\": \"" + log + "\"}]}");
+         return std::vector<std::string>{"sweep", c, "--out", (d / "out").string(), "--jobs", "1"};
+       },
+       "case 'stop', seed index 0: no valid step to score"},
+  };
+  return cases;
+}
+
+class AbsurdValue : public ::testing::TestWithParam<BadInput> {};
+TEST_P(AbsurdValue, IsOneLocatedError) { expect_one_located_error(GetParam()); }
+INSTANTIATE_TEST_SUITE_P(Issue27, AbsurdValue, ::testing::ValuesIn(absurd_values()),
+                         [](const auto& info) { return info.param.name; });
+
 // The shipped logs run without a consistency warning, with the default config and strict alike.
 TEST(SelfContradictingLog, TheShippedLogsRunWithoutAWarning) {
   for (const std::string& log : {kWithUnits, kNoUnits}) {

@@ -36,6 +36,10 @@ struct StepCounts {
     low_speed_steps += gates.low_speed() ? 1 : 0;
     reset_steps += gates.reset() ? 1 : 0;
   }
+  // Every scored step held the estimate because its input was a fault or the speed below the
+  // estimator's minimum: the errors then measure the held initial state, not an estimate. (An estimator
+  // sets one of the two bits per step: a fault is returned before the speed is looked at.)
+  bool every_step_invalid() const { return steps > 0 && fault_steps + low_speed_steps >= steps; }
 };
 
 struct Metrics {
