@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <string>
 #include <thread>
@@ -16,6 +17,7 @@
 #include "estimator_input_files.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/reports/sweep_manifest.hpp"
 #include "sideslip/reports/sweep_output.hpp"
 #include "sideslip/reports/sweep_output_lock.hpp"
 #include "sideslip/sweep/sweep.hpp"
@@ -83,11 +85,17 @@ void run_sweep_command(const SweepArgs& args) {
   // own (shard_K_of_N.json), so the shards of one sweep may run side by side into one directory.
   std::optional<SweepOutputLock> lock;
   if (options.shard.count == 1) lock.emplace(out);
+  // A shard records each input's hash (taken before the runs read them), so that merge refuses shards
+  // computed on two versions of one file.
+  std::map<std::string, std::string> input_hashes;
+  if (options.shard.count > 1)
+    for (const std::string& f : inputs) input_hashes.try_emplace(f, fnv1a64_hex(fnv1a64_of_file(f)));
   const auto start = std::chrono::steady_clock::now();
-  const SweepResults results = run_sweep(config, options);
+  SweepResults results = run_sweep(config, options);
   for (const std::string& line : results.warnings) print_log(line);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.shard.count > 1) {
+    results.input_hashes = std::move(input_hashes);
     const std::string path = write_shard_output(out, results, inputs);
     print_log(fmt::format("sweep: shard {}/{}: {} of {} runs in {:.2f} s with {} jobs -> {}\n",
                           options.shard.index, options.shard.count, results.runs.size(), results.total_runs,

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sideslip/error.hpp"
+
 namespace sideslip {
 namespace {
 
@@ -22,14 +24,36 @@ std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
 
 }  // namespace
 
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
+namespace {
+
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
+
+std::uint64_t fnv1a64_update(std::uint64_t h, std::string_view bytes) {
   for (const char c : bytes) {
     h ^= static_cast<unsigned char>(c);
     h *= 1099511628211ull;
   }
   return h;
 }
+
+}  // namespace
+
+std::uint64_t fnv1a64(std::string_view bytes) { return fnv1a64_update(kFnvOffsetBasis, bytes); }
+
+std::uint64_t fnv1a64_of_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot read the file to record its hash", path));
+  std::uint64_t h = kFnvOffsetBasis;
+  std::string block(1 << 16, '\0');
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    h = fnv1a64_update(h, std::string_view(block.data(), static_cast<std::size_t>(in.gcount())));
+  }
+  if (in.bad()) throw InputError(fmt::format("{}: read error while recording its hash", path));
+  return h;
+}
+
+std::string fnv1a64_hex(std::uint64_t hash) { return hex(hash); }
 
 std::string format_sweep_manifest(const std::vector<std::pair<std::string, std::string_view>>& files) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();

@@ -114,7 +114,9 @@ std::string format_shard_json(const SweepResults& results) {
                             {"shard", {{"index", results.shard.index}, {"count", results.shard.count}}},
                             {"scenarios", scenarios},
                             {"runs", runs}};
-  return j.dump() + "\n";
+  nlohmann::json out = j;
+  if (!results.input_hashes.empty()) out["inputs"] = results.input_hashes;
+  return out.dump() + "\n";
 }
 
 namespace {
@@ -160,6 +162,8 @@ SweepResults parse_shard_json(const nlohmann::json& j, const std::string& source
     r.shard.count = j.at("shard").at("count").get<std::size_t>();
     for (const nlohmann::json& s : j.at("scenarios")) r.scenarios.push_back(summary_from_json(s));
     for (const nlohmann::json& run : j.at("runs")) r.runs.push_back(record_from_json(run));
+    // Shards written before the hashes were recorded have none: nothing to compare.
+    if (j.contains("inputs")) r.input_hashes = j.at("inputs").get<std::map<std::string, std::string>>();
     for (const RunRecord& run : r.runs) {
       for (const Metrics& m : run.metrics) {
         if (const std::string why = metrics_contradiction(m); !why.empty())
@@ -210,6 +214,19 @@ SweepResults merge_shards(std::vector<SweepResults> shards) {
       throw InputError(fmt::format("merge: shard {}/{} given twice: {} and {}", s.shard.index, count,
                                    shard_name(*holder[s.shard.index]), shard_name(s)));
     holder[s.shard.index] = &s;
+  }
+  // One version of each input: the first shard that recorded a file's hash is the reference for it.
+  std::map<std::string, const SweepResults*> hash_holder;
+  for (const SweepResults& s : shards) {
+    for (const auto& [path, hash] : s.input_hashes) {
+      const auto [it, inserted] = hash_holder.emplace(path, &s);
+      const std::string& first = it->second->input_hashes.at(path);
+      if (!inserted && first != hash)
+        throw InputError(fmt::format(
+            "merge: {} and {} were computed on different versions of '{}' (fnv1a64 {} and {}): run every shard "
+            "on one version",
+            shard_name(*it->second), shard_name(s), path, first, hash));
+    }
   }
   for (std::size_t k = 1; k <= count; ++k)
     if (holder[k] == nullptr)

@@ -80,6 +80,43 @@ TEST(SweepIntegrity, MergeRefusesImpossibleRecords) {
   }
 }
 
+// Each shard records the hash of every input; shards computed on two versions of the case's log do not
+// merge (they used to mix into one table), and the shards of one version do.
+TEST(SweepIntegrity, MergeRefusesShardsOfTwoVersionsOfAnInput) {
+  const ScratchDir d("merge_versions");
+  const std::string log = file(d, "log.csv", slurp(kLog));
+  const nlohmann::json j = {{"seeds", 2},
+                            {"proposed", "fw"},
+                            {"run", {{"vehicle", kVehicle}, {"estimators", {{"ids", {"aoki", "fw"}}}}}},
+                            {"cases", {{{"name", "c"}, {"file", log}}}}};
+  const std::string config = file(d, "s.json", j.dump());
+  const auto shard = [&](const std::string& k) {
+    const Outcome o = run_sideslip({"sweep", config, "--out", (d / "shards").string(), "--shard", k, "--jobs", "1"},
+                                   d.path());
+    ASSERT_EQ(o.code, 0) << o.err;
+  };
+  shard("1/2");
+  shard("2/2");
+  const nlohmann::json written = nlohmann::json::parse(slurp(d / "shards" / "shard_1_of_2.json"));
+  ASSERT_TRUE(written.contains("inputs"));
+  EXPECT_TRUE(written["inputs"].contains(log));
+  EXPECT_TRUE(written["inputs"].contains(config));
+  const Outcome same = run_sideslip({"merge", (d / "shards").string(), "--out", (d / "ok").string()}, d.path());
+  ASSERT_EQ(same.code, 0) << same.err;
+  // The log edited (one value), then the second shard run again.
+  std::string edited = slurp(log);
+  const std::size_t at = edited.rfind("80.0");
+  ASSERT_NE(at, std::string::npos);
+  edited.replace(at, 4, "80.1");
+  write_file(log, edited);
+  shard("2/2");
+  const Outcome mixed = run_sideslip({"merge", (d / "shards").string(), "--out", (d / "bad").string()}, d.path());
+  EXPECT_EQ(mixed.code, 2) << mixed.err;
+  EXPECT_NE(mixed.err.find("shard_1_of_2.json (shard 1/2) and "), std::string::npos) << mixed.err;
+  EXPECT_NE(mixed.err.find("were computed on different versions of '" + log + "'"), std::string::npos) << mixed.err;
+  EXPECT_FALSE(fs::exists(d / "bad" / "results.json"));
+}
+
 TEST(SweepIntegrity, APipeOrALineEndInACaseNameCannotBreakTablesMd) {
   const ScratchDir d("tables_escape");
   const Outcome o = run_sideslip(

@@ -17,6 +17,11 @@ inline constexpr std::string_view kSweepManifestName = "manifest.json";
 // FNV-1a, 64 bits (Fowler, Noll, Vo; offset basis 14695981039346656037, prime 1099511628211): a cheap
 // check that a file is the one the manifest describes (not a defence against a deliberate forgery).
 std::uint64_t fnv1a64(std::string_view bytes);
+// The same hash of a file's bytes, read in blocks (a log may be gigabytes); InputError naming the file
+// when it cannot be read.
+std::uint64_t fnv1a64_of_file(const std::string& path);
+// "%016x": how the manifest and the shard files write a hash.
+std::string fnv1a64_hex(std::uint64_t hash);
 
 // The manifest text of the named contents, in the given order.
 std::string format_sweep_manifest(const std::vector<std::pair<std::string, std::string_view>>& files);

@@ -6,6 +6,7 @@
 // (reports/sweep_result_files.hpp, reports/paper_tables.hpp).
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ struct SweepResults {
   // Lines for stderr: failed consistency checks of the logs and settings (truth/log_consistency.hpp).
   // Not written to any file.
   std::vector<std::string> warnings;
+  // Shards only: each input file of the sweep (its config, vehicles, logs, maneuver configs, external
+  // estimators' files) → the FNV-1a 64 hash of its bytes when the shard ran (reports/sweep_manifest.hpp),
+  // so that merge refuses shards computed on two versions of one file.
+  std::map<std::string, std::string> input_hashes;
 };
 
 // The JSON object of a scenario's facts (results.json "scenarios", shard files).
