@@ -228,6 +228,16 @@ TEST_F(PlotScript, SweepBarChartShowsTheSeedsAndThePapersValues) {
       EXPECT_NE(bytes.find("dlc split mu"), std::string::npos);
     }
   }
+  // Issue 27: the chart is drawn only from a set its manifest.json describes (docs/hardening.md).
+  const std::string bars = "--bars '" + (sweep / "results.json").string() + "' --out '" + dir_.string() + "'";
+  const std::string csv = slurp(sweep / "results.csv");
+  sideslip::testing::write_file(sweep / "results.csv", csv + "x\n");  // a file of another set beside it
+  expect_bad_input(bars, "results.csv: " + std::to_string(csv.size() + 2) + " bytes, the manifest says " +
+                             std::to_string(csv.size()));
+  sideslip::testing::write_file(sweep / "results.csv", csv);
+  ASSERT_EQ(plot(bars).code, 0);
+  fs::remove(sweep / "manifest.json");  // an interrupted write
+  expect_bad_input(bars, "results.json: no manifest.json beside it");
 }
 
 TEST_F(PlotScript, BadInputIsOneLineAndExitTwo) {
