@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "member_flag.hpp"
+#include "window_source.hpp"
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
@@ -66,7 +67,7 @@ void identify(const IdentifyOptions& o) {
   for (const TimeGap& gap : log.accepted_gaps) print_log(accepted_gap_warning(o.file, gap));
   for (const std::string& line : log.consistency_warnings) print_log(line);
   const UniformTruth truth =
-      uniform_truth(log.trace, window, o.from_s || o.to_s ? "--from/--to" : "key 'window'");
+      uniform_truth(log.trace, window, window_source(window, o.from_s.has_value(), o.to_s.has_value()));
   const Trace& uniform = truth.trace;
   const double step_s = truth.step_s;
   const StiffnessIdentification id = identify_cornering_stiffnesses(uniform, step_s, vehicle, o.settings);

@@ -29,6 +29,7 @@
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/units.hpp"
 #include "whole_number_flag.hpp"
+#include "window_source.hpp"
 
 namespace sideslip::cli {
 namespace {
@@ -131,7 +132,7 @@ void run(const RunOptions& o) {
   // Build the estimators first: an unknown id or bad setting is reported before any file is read.
   EstimatorSet estimators(config, vehicle);
   const TruthAtPeriod truth =
-      read_truth(log_file_spec(file, config), config, vehicle, o.from_s || o.to_s ? "--from/--to" : "key 'window'");
+      read_truth(log_file_spec(file, config), config, vehicle, window_source(config.window, o.from_s.has_value(), o.to_s.has_value()));
   const Trace& truth_at_T = truth.at_period.trace;
   // A step is scored when t − t0 ≥ the settling time (eval/runner.cpp): none would be scored, and every
   // metric would read 0.000, when the maneuver is not longer than that.

@@ -277,4 +277,17 @@ void write_file_atomically(const std::string& path, std::string_view content,
   }
 }
 
+void make_output_directory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) return;
+  const std::filesystem::path p(dir);
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(p)) && !std::filesystem::exists(p)) {
+    throw InputError(fmt::format("{}: is a symlink to '{}', which does not exist: create that directory or give "
+                                 "another output directory",
+                                 dir, std::filesystem::read_symlink(p, ec).string()));
+  }
+  throw InputError(fmt::format("{}: cannot create the output directory: {}", dir, ec.message()));
+}
+
 }  // namespace sideslip

@@ -226,6 +226,11 @@ double JsonObjectReader::non_negative_number_or(std::string_view key, double fal
 long long JsonObjectReader::integer_or(std::string_view key, long long fallback) {
   const nlohmann::json* j = find(key);
   if (j == nullptr) return fallback;
+  if (j->is_number_float() && std::isfinite(j->get<double>()) && j->get<double>() == std::floor(j->get<double>()) &&
+      std::abs(j->get<double>()) < 9.2e18) {
+    fail(key, fmt::format("expected an integer, got {} (written with a fraction or exponent: write {:.0f})", j->dump(),
+                          j->get<double>()));
+  }
   if (!j->is_number_integer()) fail(key, fmt::format("expected an integer, got {}", type_name(*j)));
   // nlohmann keeps integers above 2^63 - 1 unsigned: reading them as long long would wrap them negative.
   if (j->is_number_unsigned() && j->get<std::uint64_t>() > static_cast<std::uint64_t>(LLONG_MAX))
@@ -239,8 +244,13 @@ std::uint64_t JsonObjectReader::unsigned_integer_or(std::string_view key, std::u
   if (j->is_number_float()) {
     // An integer beyond 2^64 - 1 is parsed as a double: say so rather than "not an integer".
     const double v = j->get<double>();
-    if (v == std::floor(v) && v >= 0.0)
+    // 2^64 is the first double beyond; below it an integral value was written with a fraction or an
+    // exponent (1e3): name that, not the bound ("must be <= 18446744073709551615 (got 1000.0)").
+    if (v == std::floor(v) && v >= 18446744073709551616.0)
       fail(key, fmt::format("must be <= {} (got {})", UINT64_MAX, j->dump()));
+    if (v == std::floor(v) && v >= 0.0)
+      fail(key, fmt::format("expected an integer, got {} (written with a fraction or exponent: write {:.0f})",
+                            j->dump(), v));
   }
   if (!j->is_number_integer()) fail(key, fmt::format("expected an integer, got {}", type_name(*j)));
   if (!j->is_number_unsigned()) fail(key, fmt::format("must be >= 0 (got {})", j->get<long long>()));

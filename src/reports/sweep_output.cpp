@@ -29,11 +29,7 @@ namespace {
 // The set's files, in the order they are written (the manifest after them).
 constexpr std::array<std::string_view, 3> kSweepFileNames = {"results.json", "results.csv", "tables.md"};
 
-void make_directory(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot create the output directory: {}", dir, ec.message()));
-}
+void make_directory(const std::string& dir) { make_output_directory(dir); }
 
 // shard_<digits>_of_<digits>.json, the names write_shard_output gives.
 bool is_shard_file_name(std::string_view name) {

@@ -11,13 +11,12 @@
 #include <system_error>
 
 #include "sideslip/error.hpp"
+#include "sideslip/formats/atomic_file.hpp"
 
 namespace sideslip {
 
 SweepOutputLock::SweepOutputLock(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot create the output directory: {}", dir, ec.message()));
+  make_output_directory(dir);
   const std::string path = (std::filesystem::path(dir) / ".sideslip-sweep.lock").string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(fmt::format("{}: cannot open the lock file: {}", path, std::strerror(errno)));

@@ -36,4 +36,8 @@ void check_output_targets(std::span<const std::string> outputs, std::span<const 
 // The temporary name of `path` while it is linked but not yet renamed (tests look for it).
 std::string temporary_name_for(const std::string& path, long pid);
 
+// Creates `dir` and its parents (an existing directory is fine). InputError naming the directory: a
+// dangling symlink is named as one with its target (create_directories said "File exists").
+void make_output_directory(const std::string& dir);
+
 }  // namespace sideslip
