@@ -277,7 +277,7 @@ std::vector<std::string> consistency_warnings(const std::vector<std::string>& fi
     throw InputError(fmt::format("{}: inconsistent input (input.consistency: strict): {}", source, findings.front()));
   std::vector<std::string> lines;
   for (const std::string& f : findings)
-    lines.push_back(fmt::format("sideslip: warning: {}: {} (input.consistency: strict makes this an error)\n", source, f));
+    lines.push_back(fmt::format("sideslip: warning: {}: {} (input.consistency: strict refuses it)\n", source, f));
   return lines;
 }
 

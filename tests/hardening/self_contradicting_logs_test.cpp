@@ -133,7 +133,7 @@ TEST_P(SelfContradictingLog, IsAWarningNamingTheMistake) {
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_FALSE(o.out.empty());
   EXPECT_TRUE(contains_regex(o.err, "sideslip: warning: [^\n]*" + c.warning +
-                                        "[^\n]*\\(input\\.consistency: strict makes this an error\\)"))
+                                        "[^\n]*\\(input\\.consistency: strict refuses it\\)"))
       << "expected /" << c.warning << "/ in a warning:\n"
       << o.err;
 }

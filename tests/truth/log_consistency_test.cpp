@@ -249,7 +249,7 @@ TEST(LogConsistency, StrictMakesTheFirstFindingAnErrorNamingTheSource) {
   const std::vector<std::string> findings = {"ay against r·vx: first", "second"};
   const std::vector<std::string> warn = consistency_warnings(findings, InputLimits::Consistency::kWarn, "log.csv");
   ASSERT_EQ(warn.size(), 2u);
-  EXPECT_EQ(warn[0], "sideslip: warning: log.csv: ay against r·vx: first (input.consistency: strict makes this an error)\n");
+  EXPECT_EQ(warn[0], "sideslip: warning: log.csv: ay against r·vx: first (input.consistency: strict refuses it)\n");
   try {
     consistency_warnings(findings, InputLimits::Consistency::kStrict, "log.csv");
     FAIL() << "no error";

@@ -52,7 +52,7 @@ std::vector<std::string> log_consistency_findings(const Trace& log, const Vehicl
 std::vector<std::string> sensor_settings_findings(const SensorSettings& sensors);
 
 // The findings about `source` under `mode`: warning lines for stderr ("sideslip: warning: <source>:
-// <finding> (input.consistency: strict makes it an error)\n"), or with kStrict an InputError naming the
+// <finding> (input.consistency: strict refuses it)\n"), or with kStrict an InputError naming the
 // source and the first finding.
 std::vector<std::string> consistency_warnings(const std::vector<std::string>& findings,
                                               InputLimits::Consistency mode, const std::string& source);
