@@ -24,31 +24,46 @@ const std::string kWithUnits = kSourceDir + "/tests/data/bicycle_sine_0p025.csv"
 // No units row (CarSim's default units: km/h, deg, deg/s, g, rpm).
 const std::string kNoUnits = kSourceDir + "/data/maneuvers/dlc_high_mu.csv";
 
-// `csv` with the values of the named columns multiplied by `factor` (the header, a units row and
-// comment lines are kept).
-std::string scaled_columns(const std::string& csv, const std::vector<std::string>& columns, double factor) {
+// `csv` with each data cell of the named columns replaced by edit(cell, data row index) (the header, a
+// units row and comment lines are kept).
+std::string edit_columns(const std::string& csv, const std::vector<std::string>& columns,
+                         const std::function<std::string(const std::string&, std::size_t)>& edit) {
   std::istringstream in(csv);
   std::string line, out;
-  std::vector<bool> scaled;
+  std::vector<bool> chosen;
+  std::size_t row = 0;
   bool header = true;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream cells_in(line);
     for (std::string c; std::getline(cells_in, c, ',');) cells.push_back(c);
     if (header) {
-      for (const std::string& c : cells) {
-        const std::string name = c.substr(c.find_first_not_of(' '));
-        scaled.push_back(std::find(columns.begin(), columns.end(), name) != columns.end());
-      }
+      for (const std::string& c : cells)
+        chosen.push_back(std::find(columns.begin(), columns.end(), c.substr(c.find_first_not_of(' '))) !=
+                         columns.end());
       header = false;
     } else if (!cells.empty() && (std::isdigit(static_cast<unsigned char>(cells[0][0])) != 0 || cells[0][0] == '-')) {
-      for (std::size_t i = 0; i < cells.size() && i < scaled.size(); ++i)
-        if (scaled[i]) cells[i] = fmt::format("{:.9g}", std::stod(cells[i]) * factor);
+      for (std::size_t i = 0; i < cells.size() && i < chosen.size(); ++i)
+        if (chosen[i]) cells[i] = edit(cells[i], row);
+      ++row;
     }
     for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
     out += "\n";
   }
   return out;
+}
+
+// The values of the named columns multiplied by `factor`.
+std::string scaled_columns(const std::string& csv, const std::vector<std::string>& columns, double factor) {
+  return edit_columns(csv, columns,
+                      [&](const std::string& cell, std::size_t) { return fmt::format("{:.9g}", std::stod(cell) * factor); });
+}
+
+// Every value of the named columns from data row `from_row` on replaced by `value`.
+std::string set_columns(const std::string& csv, const std::vector<std::string>& columns, const std::string& value,
+                        std::size_t from_row = 0) {
+  return edit_columns(csv, columns,
+                      [&](const std::string& cell, std::size_t row) { return row >= from_row ? value : cell; });
 }
 
 struct Contradiction {
@@ -147,32 +162,6 @@ TEST_P(SelfContradictingLog, IsAnErrorWithStrictConsistency) {
 
 INSTANTIATE_TEST_SUITE_P(Issue27, SelfContradictingLog, ::testing::ValuesIn(contradictions()),
                          [](const auto& info) { return info.param.name; });
-
-// `csv` with every data cell of the named columns replaced by `value` (from data row `from_row` on).
-std::string set_columns(const std::string& csv, const std::vector<std::string>& columns, const std::string& value,
-                        std::size_t from_row = 0) {
-  std::istringstream in(csv);
-  std::string line, out;
-  std::vector<bool> set;
-  std::size_t row = 0;
-  bool header = true;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream cells_in(line);
-    for (std::string c; std::getline(cells_in, c, ',');) cells.push_back(c);
-    if (header) {
-      for (const std::string& c : cells)
-        set.push_back(std::find(columns.begin(), columns.end(), c.substr(c.find_first_not_of(' '))) != columns.end());
-      header = false;
-    } else if (!cells.empty() && std::isdigit(static_cast<unsigned char>(cells[0][0])) != 0 && row++ >= from_row) {
-      for (std::size_t i = 0; i < cells.size() && i < set.size(); ++i)
-        if (set[i]) cells[i] = value;
-    }
-    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
-    out += "\n";
-  }
-  return out;
-}
 
 // Values no metric may be computed from: exit 2 with one located message, never an inf, a 300-digit
 // number or a row of zeros.
