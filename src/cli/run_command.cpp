@@ -24,9 +24,9 @@
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/reports/run_report.hpp"
-#include "sideslip/truth/truth_source.hpp"
-#include "sideslip/truth/log_consistency.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
+#include "sideslip/truth/log_consistency.hpp"
+#include "sideslip/truth/truth_source.hpp"
 #include "sideslip/units.hpp"
 #include "whole_number_flag.hpp"
 #include "window_source.hpp"
@@ -132,7 +132,8 @@ void run(const RunOptions& o) {
   // Build the estimators first: an unknown id or bad setting is reported before any file is read.
   EstimatorSet estimators(config, vehicle);
   const TruthAtPeriod truth =
-      read_truth(log_file_spec(file, config), config, vehicle, window_source(config.window, o.from_s.has_value(), o.to_s.has_value()));
+      read_truth(log_file_spec(file, config), config, vehicle,
+                 window_source(config.window, o.from_s.has_value(), o.to_s.has_value()));
   const Trace& truth_at_T = truth.at_period.trace;
   // A step is scored when t − t0 ≥ the settling time (eval/runner.cpp): none would be scored, and every
   // metric would read 0.000, when the maneuver is not longer than that.
@@ -170,16 +171,18 @@ void run(const RunOptions& o) {
   if (!result.metrics.empty() && std::all_of(result.metrics.begin(), result.metrics.end(), invalid)) {
     const StepCounts& c = result.metrics.front().counts;
     throw InputError(fmt::format(
-        "{}: no valid step to score: every scored step of every estimator was a fault ({} of {}) or below the "
+        "{}: no valid step to score: every scored step of every estimator was a fault ({} of {}) or below "
+        "the "
         "estimator's minimum speed ({} of {}, estimators.min_speed_mps); the errors would measure the held "
         "initial state",
         file, c.fault_steps, c.steps, c.low_speed_steps, c.steps));
   }
   for (const Metrics& m : result.metrics) {
     if (invalid(m))
-      print_log(fmt::format("sideslip: warning: {}: {}: every scored step was a fault or below its minimum speed: "
-                            "its errors measure the held initial state, not an estimate\n",
-                            file, m.estimator));
+      print_log(
+          fmt::format("sideslip: warning: {}: {}: every scored step was a fault or below its minimum speed: "
+                      "its errors measure the held initial state, not an estimate\n",
+                      file, m.estimator));
   }
   if (recorder) write_file_atomically(*o.trace, recorder->to_csv(config_json), inputs);
 

@@ -15,13 +15,13 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "estimator_input_files.hpp"
-#include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/config/sweep_config.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/reports/sweep_manifest.hpp"
 #include "sideslip/reports/sweep_output.hpp"
 #include "sideslip/reports/sweep_output_lock.hpp"
 #include "sideslip/sweep/sweep.hpp"
-#include "sideslip/config/sweep_config.hpp"
 #include "whole_number_flag.hpp"
 
 namespace sideslip::cli {
@@ -69,10 +69,9 @@ void run_sweep_command(const SweepArgs& args) {
   if (args.shard) options.shard = parse_shard(*args.shard, "--shard");
   const std::string out = args.out.value_or(fmt::format("out/{}", config.name));
   const std::vector<std::string> inputs = sweep_input_files(args.config, config);
-  check_output_targets(options.shard.count > 1
-                           ? std::vector<std::string>{shard_output_path(out, options.shard.index,
-                                                                        options.shard.count)}
-                           : sweep_output_paths(out),
+  check_output_targets(options.shard.count > 1 ? std::vector<std::string>{shard_output_path(
+                                                     out, options.shard.index, options.shard.count)}
+                                               : sweep_output_paths(out),
                        inputs);
   const bool tty = isatty(fileno(stderr)) != 0;
   if (tty) {

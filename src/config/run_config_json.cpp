@@ -108,9 +108,10 @@ InputLimits input_limits_from_json(JsonObjectReader& r, InputLimits limits) {
 }
 
 nlohmann::json input_limits_to_json(const InputLimits& limits) {
-  nlohmann::json j = {{"max_log_mib", static_cast<double>(limits.max_log_bytes) / static_cast<double>(1 << 20)},
-                      {"max_time_gap_samples", limits.max_time_gap_samples},
-                      {"time_gaps", limits.accept_time_gaps ? "accept" : "error"}};
+  nlohmann::json j = {
+      {"max_log_mib", static_cast<double>(limits.max_log_bytes) / static_cast<double>(1 << 20)},
+      {"max_time_gap_samples", limits.max_time_gap_samples},
+      {"time_gaps", limits.accept_time_gaps ? "accept" : "error"}};
   // The table's keys only when they differ from the default: configs and results that do not set them
   // print as before the keys existed (results bit-identical).
   const nlohmann::json table = settings_to_json(input_settings_table(), limits);

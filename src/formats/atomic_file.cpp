@@ -57,7 +57,8 @@ int descriptor_named_by(const std::string& path) {
                                         std::string_view("/proc/thread-self/fd/"), std::string_view(own)}) {
     if (!path.starts_with(prefix)) continue;
     const std::string_view digits = std::string_view(path).substr(prefix.size());
-    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string_view::npos)
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string_view::npos)
       return -1;
     return std::stoi(std::string(digits));
   }
@@ -283,9 +284,10 @@ void make_output_directory(const std::string& dir) {
   if (!ec) return;
   const std::filesystem::path p(dir);
   if (std::filesystem::is_symlink(std::filesystem::symlink_status(p)) && !std::filesystem::exists(p)) {
-    throw InputError(fmt::format("{}: is a symlink to '{}', which does not exist: create that directory or give "
-                                 "another output directory",
-                                 dir, std::filesystem::read_symlink(p, ec).string()));
+    throw InputError(
+        fmt::format("{}: is a symlink to '{}', which does not exist: create that directory or give "
+                    "another output directory",
+                    dir, std::filesystem::read_symlink(p, ec).string()));
   }
   throw InputError(fmt::format("{}: cannot create the output directory: {}", dir, ec.message()));
 }

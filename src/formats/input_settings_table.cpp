@@ -8,7 +8,8 @@ using S = InputLimits;
 constexpr SettingField<S> kInputSettings[] = {
     choice_setting<&S::consistency, kConsistencyNames>(
         "consistency",
-        "a log that contradicts itself (Vx against the wheel speeds, ay against r·vx, the steer against r·L/vx, "
+        "a log that contradicts itself (Vx against the wheel speeds, ay against r·vx, the steer against "
+        "r·L/vx, "
         "signal sizes against their units: docs/hardening.md) or a sensor setting implausible in size is a "
         "`warn`ing on stderr, or with `strict` an error (exit 2)"),
 };

@@ -98,8 +98,10 @@ void reject_deep_nesting(std::string_view text, const std::string& source) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
     if (c == '"') {
@@ -226,10 +228,10 @@ double JsonObjectReader::non_negative_number_or(std::string_view key, double fal
 long long JsonObjectReader::integer_or(std::string_view key, long long fallback) {
   const nlohmann::json* j = find(key);
   if (j == nullptr) return fallback;
-  if (j->is_number_float() && std::isfinite(j->get<double>()) && j->get<double>() == std::floor(j->get<double>()) &&
-      std::abs(j->get<double>()) < 9.2e18) {
-    fail(key, fmt::format("expected an integer, got {} (written with a fraction or exponent: write {:.0f})", j->dump(),
-                          j->get<double>()));
+  if (j->is_number_float() && std::isfinite(j->get<double>()) &&
+      j->get<double>() == std::floor(j->get<double>()) && std::abs(j->get<double>()) < 9.2e18) {
+    fail(key, fmt::format("expected an integer, got {} (written with a fraction or exponent: write {:.0f})",
+                          j->dump(), j->get<double>()));
   }
   if (!j->is_number_integer()) fail(key, fmt::format("expected an integer, got {}", type_name(*j)));
   // nlohmann keeps integers above 2^63 - 1 unsigned: reading them as long long would wrap them negative.

@@ -35,8 +35,8 @@ std::size_t line_of_row(const ManeuverTable& table, std::size_t row) {
 // (require_mapped_columns) say the same thing.
 InputError missing_column_error(const ManeuverTable& table, std::string_view column, std::string_view why) {
   const std::string_view wanted[] = {column};
-  return InputError(fmt::format("{}: missing required column '{}'{}{}", table.source, quoted_for_message(column),
-                                why, missing_column_help(table.names, wanted)));
+  return InputError(fmt::format("{}: missing required column '{}'{}{}", table.source,
+                                quoted_for_message(column), why, missing_column_help(table.names, wanted)));
 }
 
 InputError missing_reference_error(const ManeuverTable& table, const ColumnMap& map) {
@@ -47,12 +47,13 @@ InputError missing_reference_error(const ManeuverTable& table, const ColumnMap& 
 }
 
 InputError missing_steer_error(const ManeuverTable& table, const ColumnMap& map) {
-  const std::string_view wanted[] = {map[Signal::kSteerFrontLeft].column, map[Signal::kSteerFrontRight].column,
+  const std::string_view wanted[] = {map[Signal::kSteerFrontLeft].column,
+                                     map[Signal::kSteerFrontRight].column,
                                      map[Signal::kSteeringWheel].column};
-  return InputError(fmt::format(
-      "{}: missing required column: '{}'/'{}' (road-wheel angles) or '{}' (steering wheel){}", table.source,
-      map[Signal::kSteerFrontLeft].column, map[Signal::kSteerFrontRight].column,
-      map[Signal::kSteeringWheel].column, missing_column_help(table.names, wanted)));
+  return InputError(
+      fmt::format("{}: missing required column: '{}'/'{}' (road-wheel angles) or '{}' (steering wheel){}",
+                  table.source, map[Signal::kSteerFrontLeft].column, map[Signal::kSteerFrontRight].column,
+                  map[Signal::kSteeringWheel].column, missing_column_help(table.names, wanted)));
 }
 
 // The signals trace_from_table always needs (the reference and the steering have alternatives).
@@ -155,7 +156,8 @@ void require_finite(const ManeuverTable& table, const std::vector<double>& signa
 
 // A sideslip angle is the angle of the velocity to the x axis: within ±180° (±π rad). A value beyond
 // (β 1e308 deg) is no angle, and scored it gave inf and 300-digit metrics.
-void require_sideslip_angle(const ManeuverTable& table, const std::vector<double>& beta_rad, std::string_view what) {
+void require_sideslip_angle(const ManeuverTable& table, const std::vector<double>& beta_rad,
+                            std::string_view what) {
   constexpr double kPi = 3.14159265358979323846;
   for (std::size_t row = 0; row < beta_rad.size(); ++row) {
     if (!(std::abs(beta_rad[row]) <= kPi)) {
@@ -207,8 +209,8 @@ void require_mapped_columns(const ManeuverTable& header, const ColumnMap& map) {
   const bool no_reference = map[Signal::kVy].column.empty() && map[Signal::kBeta].column.empty();
   if (!no_reference && !has_column(header, map, Signal::kVy) && !has_column(header, map, Signal::kBeta))
     throw missing_reference_error(header, map);
-  if (!has_column(header, map, Signal::kSteerFrontLeft) && !has_column(header, map, Signal::kSteerFrontRight) &&
-      !has_column(header, map, Signal::kSteeringWheel))
+  if (!has_column(header, map, Signal::kSteerFrontLeft) &&
+      !has_column(header, map, Signal::kSteerFrontRight) && !has_column(header, map, Signal::kSteeringWheel))
     throw missing_steer_error(header, map);
 }
 
@@ -239,7 +241,9 @@ Trace trace_from_table(const ManeuverTable& table, const ColumnMap& map, const V
   auto vy = si.optional(Signal::kVy);
   auto beta = si.optional(Signal::kBeta);
   if (!vy && !beta && !no_reference) throw missing_reference_error(table, map);
-  if (beta) require_sideslip_angle(table, *beta, fmt::format("beta (column '{}')", quoted_for_message(map[Signal::kBeta].column)));
+  if (beta)
+    require_sideslip_angle(table, *beta,
+                           fmt::format("beta (column '{}')", quoted_for_message(map[Signal::kBeta].column)));
   const std::size_t n = no_reference ? 0 : t.size();
   if (!vy && !no_reference) {
     vy.emplace(n);
@@ -319,8 +323,9 @@ Trace trace_from_table(const ManeuverTable& table, const ColumnMap& map, const V
     }
     std::vector<double> beta(table.columns[index]);
     for (double& b : beta) b *= unit->to_si;  // deg → rad: a finite file value stays finite
-    require_sideslip_angle(table, beta, fmt::format("estimators.recorded.{} (column '{}')", id,
-                                                    quoted_for_message(spec.column)));
+    require_sideslip_angle(
+        table, beta,
+        fmt::format("estimators.recorded.{} (column '{}')", id, quoted_for_message(spec.column)));
     t.recorded_beta_rad[id] = std::move(beta);
   }
   return t;

@@ -68,8 +68,8 @@ std::string truth_key(const SweepConfig& config, const Scenario& s) {
   } else {
     key["file"] = c.file;
     key["columns"] = column_map_to_json(s.run.columns);
-    key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples,
-                    s.run.input.accept_time_gaps, s.run.input.consistency == InputLimits::Consistency::kStrict};
+    key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples, s.run.input.accept_time_gaps,
+                    s.run.input.consistency == InputLimits::Consistency::kStrict};
   }
   return key.dump();
 }
@@ -100,8 +100,8 @@ void prepare_truth(Truth& t) {
           summary.simulated_s, simulated.maneuver.name, s.speed_kmh, s.mu_left, s.mu_right));
     }
     t.source = fmt::format(
-        "simulated: {} at {} km/h, mu left {} / right {}{}{}", simulated.maneuver.name, s.speed_kmh, s.mu_left,
-        s.mu_right, s.vehicle.empty() ? "" : ", truth vehicle " + s.vehicle,
+        "simulated: {} at {} km/h, mu left {} / right {}{}{}", simulated.maneuver.name, s.speed_kmh,
+        s.mu_left, s.mu_right, s.vehicle.empty() ? "" : ", truth vehicle " + s.vehicle,
         s.vehicle_simulation_patch.empty() ? "" : ", vehicle patch " + s.vehicle_simulation_patch.dump());
     simulated.result.table.source = fmt::format("case '{}' ({})", t.case_name, t.source);
     const std::string what = fmt::format("case '{}': key 'window'", t.case_name);
@@ -254,8 +254,9 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     s.grid_point = plan[i].grid_point;
     s.run = scenario_run_config(config, s.case_index, s.grid_point);
     // Settings plausible in form but not in size (a latency of 40 s): once per distinct warning.
-    for (std::string& line : consistency_warnings(sensor_settings_findings(s.run.sensors), s.run.input.consistency,
-                                                  fmt::format("case '{}'", config.cases[s.case_index].name)))
+    for (std::string& line :
+         consistency_warnings(sensor_settings_findings(s.run.sensors), s.run.input.consistency,
+                              fmt::format("case '{}'", config.cases[s.case_index].name)))
       if (std::find(results.warnings.begin(), results.warnings.end(), line) == results.warnings.end())
         results.warnings.push_back(std::move(line));
     s.simulation = scenario_simulation(config, s.case_index, s.grid_point);
@@ -321,12 +322,14 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
       // Every step invalid for every estimator (faults, or the speed below the minimum): errors of the
       // held initial state, never scored as if they were estimates (as `sideslip run` refuses it).
       const auto& ms = outcome.result.metrics;
-      if (scored && std::all_of(ms.begin(), ms.end(), [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
+      if (scored &&
+          std::all_of(ms.begin(), ms.end(), [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
         throw InputError(fmt::format(
-            "case '{}', seed index {}: no valid step to score: every scored step of every estimator was a fault "
+            "case '{}', seed index {}: no valid step to score: every scored step of every estimator was a "
+            "fault "
             "({} of {}) or below the estimator's minimum speed ({} of {}, estimators.min_speed_mps)",
-            config.cases[p.case_index].name, p.seed_index, ms.front().counts.fault_steps, ms.front().counts.steps,
-            ms.front().counts.low_speed_steps, ms.front().counts.steps));
+            config.cases[p.case_index].name, p.seed_index, ms.front().counts.fault_steps,
+            ms.front().counts.steps, ms.front().counts.low_speed_steps, ms.front().counts.steps));
       }
       if (scored) record.metrics = std::move(outcome.result.metrics);
     }

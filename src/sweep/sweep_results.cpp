@@ -4,14 +4,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <iterator>
 #include <map>
 
+#include "sideslip/config/sweep_config.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/eval/result_json.hpp"
-#include "sideslip/config/sweep_config.hpp"
 
 namespace sideslip {
 namespace {
@@ -222,10 +222,11 @@ SweepResults merge_shards(std::vector<SweepResults> shards) {
       const auto [it, inserted] = hash_holder.emplace(path, &s);
       const std::string& first = it->second->input_hashes.at(path);
       if (!inserted && first != hash)
-        throw InputError(fmt::format(
-            "merge: {} and {} were computed on different versions of '{}' (fnv1a64 {} and {}): run every shard "
-            "on one version",
-            shard_name(*it->second), shard_name(s), path, first, hash));
+        throw InputError(
+            fmt::format("merge: {} and {} were computed on different versions of '{}' (fnv1a64 {} and {}): "
+                        "run every shard "
+                        "on one version",
+                        shard_name(*it->second), shard_name(s), path, first, hash));
     }
   }
   for (std::size_t k = 1; k <= count; ++k)

@@ -64,7 +64,8 @@ bool near_factor(double gain, double factor, double lo, double hi) {
 }
 
 // The mean linear wheel speed at sample k, or nullopt when the log has no wheel signal.
-std::optional<double> mean_wheel_speed(const Trace& t, const VehicleParams& v, std::size_t k, bool& from_spin) {
+std::optional<double> mean_wheel_speed(const Trace& t, const VehicleParams& v, std::size_t k,
+                                       bool& from_spin) {
   double sum = 0.0;
   int count = 0;
   for (std::size_t w = 0; w < 4; ++w) {
@@ -108,7 +109,8 @@ LogConsistencyFigures log_consistency_figures(const Trace& t, const VehicleParam
   for (std::size_t k = 0; k < n; ++k) {
     const double vx = t.vx_mps[k], r = t.yaw_rate_rad_s[k];
     if (!(vx > kMovingMps)) continue;
-    if (const auto wheel = mean_wheel_speed(t, vehicle, k, f.wheel_from_spin)) wheel_ratios.push_back(*wheel / vx);
+    if (const auto wheel = mean_wheel_speed(t, vehicle, k, f.wheel_from_spin))
+      wheel_ratios.push_back(*wheel / vx);
     const double r_vx = r * vx;
     // Either side may carry the excitation (a yaw rate 57× too small has none of its own).
     if (std::abs(r_vx) >= kMinRVxMps2 || std::abs(t.ay_mps2[k]) >= kMinRVxMps2) ay.add(r_vx, t.ay_mps2[k]);
@@ -151,26 +153,30 @@ std::vector<std::string> log_consistency_findings(const Trace& t, const VehicleP
     const std::string radius = fmt::format("the vehicle's wheel_radius_m ({} m)", vehicle.wheel_radius_m);
     std::string mistake;
     if (near_factor(g, kKmh, wlo, whi)) {
-      mistake = fmt::format("Vx looks like m/s labelled km/h: the wheel speeds agree with Vx × 3.6{}",
-                            f.wheel_from_spin ? fmt::format(", or {} looks {:.2g}× too large for this log's wheels "
-                                                            "(they give {:.3g} m)",
-                                                            radius, g, vehicle.wheel_radius_m / g)
-                                              : "");
+      mistake =
+          fmt::format("Vx looks like m/s labelled km/h: the wheel speeds agree with Vx × 3.6{}",
+                      f.wheel_from_spin ? fmt::format(", or {} looks {:.2g}× too large for this log's wheels "
+                                                      "(they give {:.3g} m)",
+                                                      radius, g, vehicle.wheel_radius_m / g)
+                                        : "");
     } else if (near_factor(g, 1.0 / kKmh, wlo, whi)) {
-      mistake = f.wheel_from_spin
-                    ? fmt::format("Vx looks like km/h labelled m/s: the wheel speeds agree with Vx ÷ 3.6, or {} "
-                                  "looks {:.2g}× too small for this log's wheels (they give {:.3g} m)",
-                                  radius, 1.0 / g, vehicle.wheel_radius_m / g)
-                    : "the wheel speeds look like m/s labelled km/h (or Vx like km/h labelled m/s): they agree "
-                      "with Vx ÷ 3.6";
+      mistake =
+          f.wheel_from_spin
+              ? fmt::format(
+                    "Vx looks like km/h labelled m/s: the wheel speeds agree with Vx ÷ 3.6, or {} "
+                    "looks {:.2g}× too small for this log's wheels (they give {:.3g} m)",
+                    radius, 1.0 / g, vehicle.wheel_radius_m / g)
+              : "the wheel speeds look like m/s labelled km/h (or Vx like km/h labelled m/s): they agree "
+                "with Vx ÷ 3.6";
     } else if (f.wheel_from_spin) {
       mistake = fmt::format("{} looks {:.2g}× too {} for this log's wheels (they give {:.3g} m)", radius,
                             g > 1.0 ? g : 1.0 / g, g > 1.0 ? "large" : "small", vehicle.wheel_radius_m / g);
     } else {
       mistake = "the wheel speeds and Vx disagree (units, or another signal mapped to one of them)";
     }
-    out.push_back(fmt::format("Vx against the wheel speeds{}: the wheels read {} × Vx (expected {:.2g} to {:.3g}): {}",
-                              f.wheel_from_spin ? " (spin × wheel_radius_m)" : "", gain_text(g), wlo, whi, mistake));
+    out.push_back(
+        fmt::format("Vx against the wheel speeds{}: the wheels read {} × Vx (expected {:.2g} to {:.3g}): {}",
+                    f.wheel_from_spin ? " (spin × wheel_radius_m)" : "", gain_text(g), wlo, whi, mistake));
   }
   if (f.ay_over_r_vx && !(*f.ay_over_r_vx >= kGainMin && *f.ay_over_r_vx <= kGainMax)) {
     const double g = *f.ay_over_r_vx;
@@ -182,11 +188,12 @@ std::vector<std::string> log_consistency_findings(const Trace& t, const VehicleP
          {1.0 / kDegPerRad, "the yaw rate looks like deg/s labelled rad/s (or read without its units row)"},
          {kKmh, "Vx looks like m/s labelled km/h"},
          {1.0 / kKmh, "Vx looks like km/h labelled m/s"},
-         {-1.0, "ay and the yaw rate have opposite signs: one follows another axis convention (ISO 8855: a "
-                "left turn has r > 0 and ay > 0)"}},
+         {-1.0,
+          "ay and the yaw rate have opposite signs: one follows another axis convention (ISO 8855: a "
+          "left turn has r > 0 and ay > 0)"}},
         "ay and the yaw rate disagree (units, sign, or another signal mapped to one of them)");
-    out.push_back(fmt::format("ay against r·vx: ay = {} × r·vx (expected {} to {}): {}", gain_text(g), kGainMin,
-                              kGainMax, mistake));
+    out.push_back(fmt::format("ay against r·vx: ay = {} × r·vx (expected {} to {}): {}", gain_text(g),
+                              kGainMin, kGainMax, mistake));
   }
   if (f.ax_over_dvx_dt && !(*f.ax_over_dvx_dt >= kGainMin && *f.ax_over_dvx_dt <= kGainMax)) {
     const double g = *f.ax_over_dvx_dt;
@@ -198,8 +205,8 @@ std::vector<std::string> log_consistency_findings(const Trace& t, const VehicleP
          {1.0 / kKmh, "Vx looks like km/h labelled m/s"},
          {-1.0, "ax and the change of Vx have opposite signs (ax positive forward, ISO 8855)"}},
         "ax and the change of Vx disagree (units, sign, or another signal mapped to one of them)");
-    out.push_back(fmt::format("ax against dVx/dt − r·vy: ax = {} × dVx/dt (expected {} to {}): {}", gain_text(g),
-                              kGainMin, kGainMax, mistake));
+    out.push_back(fmt::format("ax against dVx/dt − r·vy: ax = {} × dVx/dt (expected {} to {}): {}",
+                              gain_text(g), kGainMin, kGainMax, mistake));
   }
   if (f.steer_over_kinematic &&
       !(*f.steer_over_kinematic >= kSteerGainMin && *f.steer_over_kinematic <= kSteerGainMax)) {
@@ -207,10 +214,12 @@ std::vector<std::string> log_consistency_findings(const Trace& t, const VehicleP
     std::string mistake;
     if (near_factor(g, 1.0 / kDegPerRad, kSteerGainMin, kSteerGainMax)) {
       mistake = "the steer looks like rad read as deg (a steer column without a units row is read in deg)";
-    } else if (vehicle.steering_ratio > 0.0 && near_factor(g, vehicle.steering_ratio, kSteerGainMin, kSteerGainMax)) {
-      mistake = fmt::format("the steer looks like the steering-wheel angle, not the road-wheel angle (the "
-                            "vehicle's steering_ratio is {})",
-                            vehicle.steering_ratio);
+    } else if (vehicle.steering_ratio > 0.0 &&
+               near_factor(g, vehicle.steering_ratio, kSteerGainMin, kSteerGainMax)) {
+      mistake = fmt::format(
+          "the steer looks like the steering-wheel angle, not the road-wheel angle (the "
+          "vehicle's steering_ratio is {})",
+          vehicle.steering_ratio);
     } else if (near_factor(g, -1.0, kSteerGainMin, kSteerGainMax)) {
       mistake = "the steer and the yaw rate have opposite signs (ISO 8855: a left turn has δ > 0 and r > 0)";
     } else {
@@ -222,8 +231,8 @@ std::vector<std::string> log_consistency_findings(const Trace& t, const VehicleP
   const auto size = [&](std::string_view signal, double p99, double max, std::string_view unit, double shown,
                         std::string_view hint) {
     if (p99 > max)
-      out.push_back(fmt::format("{}: 99th percentile of |{}| is {:.4g} {} (expected at most {:.4g}): {}", signal,
-                                signal, p99 * shown, unit, max * shown, hint));
+      out.push_back(fmt::format("{}: 99th percentile of |{}| is {:.4g} {} (expected at most {:.4g}): {}",
+                                signal, signal, p99 * shown, unit, max * shown, hint));
   };
   size("ax", f.p99_abs_ax_mps2, kMaxAccelMps2, "m/s²", 1.0, "beyond any road car: m/s² labelled g?");
   size("ay", f.p99_abs_ay_mps2, kMaxAccelMps2, "m/s²", 1.0, "beyond any road car: m/s² labelled g?");
@@ -234,16 +243,20 @@ std::vector<std::string> log_consistency_findings(const Trace& t, const VehicleP
   size("Vx", f.p99_vx_mps, kMaxVxMps, "km/h", kKmh, "beyond any road car: km/h labelled m/s?");
 
   // Two signals that hold one series: one column mapped twice.
-  const std::array<std::pair<std::string_view, const std::vector<double>*>, 5> signals = {{
-      {"Vx", &t.vx_mps}, {"yaw rate", &t.yaw_rate_rad_s}, {"ax", &t.ax_mps2}, {"ay", &t.ay_mps2},
-      {"steer", &t.steer_rad}}};
+  const std::array<std::pair<std::string_view, const std::vector<double>*>, 5> signals = {
+      {{"Vx", &t.vx_mps},
+       {"yaw rate", &t.yaw_rate_rad_s},
+       {"ax", &t.ax_mps2},
+       {"ay", &t.ay_mps2},
+       {"steer", &t.steer_rad}}};
   for (std::size_t i = 0; i < signals.size(); ++i) {
     const std::vector<double>& a = *signals[i].second;
     if (a.empty() || std::all_of(a.begin(), a.end(), [&](double x) { return x == a.front(); })) continue;
     for (std::size_t j = i + 1; j < signals.size(); ++j) {
       if (a == *signals[j].second)
-        out.push_back(fmt::format("{} and {} hold the same values at every sample: one column mapped to both?",
-                                  signals[i].first, signals[j].first));
+        out.push_back(
+            fmt::format("{} and {} hold the same values at every sample: one column mapped to both?",
+                        signals[i].first, signals[j].first));
     }
   }
   return out;
@@ -251,22 +264,24 @@ std::vector<std::string> log_consistency_findings(const Trace& t, const VehicleP
 
 std::vector<std::string> sensor_settings_findings(const SensorSettings& s) {
   std::vector<std::string> out;
-  const std::array<std::pair<std::string_view, double>, 5> latencies = {{{"yaw_rate_latency_s", s.yaw_rate_latency_s},
-                                                                         {"ax_latency_s", s.ax_latency_s},
-                                                                         {"ay_latency_s", s.ay_latency_s},
-                                                                         {"steer_latency_s", s.steer_latency_s},
-                                                                         {"speed_latency_s", s.speed_latency_s}}};
+  const std::array<std::pair<std::string_view, double>, 5> latencies = {
+      {{"yaw_rate_latency_s", s.yaw_rate_latency_s},
+       {"ax_latency_s", s.ax_latency_s},
+       {"ay_latency_s", s.ay_latency_s},
+       {"steer_latency_s", s.steer_latency_s},
+       {"speed_latency_s", s.speed_latency_s}}};
   for (const auto& [key, value] : latencies) {
     if (value > kMaxLatencyS)
-      out.push_back(fmt::format("key 'sensors.{}': {} s (expected at most {} s): a sensor's latency is "
-                                "milliseconds; {} ms is {} s",
-                                key, value, kMaxLatencyS, value, value / 1000.0));
+      out.push_back(
+          fmt::format("key 'sensors.{}': {} s (expected at most {} s): a sensor's latency is "
+                      "milliseconds; {} ms is {} s",
+                      key, value, kMaxLatencyS, value, value / 1000.0));
   }
   if (s.sample_time_jitter_s > kMaxJitterS)
-    out.push_back(fmt::format("key 'sensors.sample_time_jitter_s': {} s (expected at most {} s): a logger "
-                              "clock's jitter is microseconds to milliseconds; {} ms is {} s",
-                              s.sample_time_jitter_s, kMaxJitterS, s.sample_time_jitter_s,
-                              s.sample_time_jitter_s / 1000.0));
+    out.push_back(fmt::format(
+        "key 'sensors.sample_time_jitter_s': {} s (expected at most {} s): a logger "
+        "clock's jitter is microseconds to milliseconds; {} ms is {} s",
+        s.sample_time_jitter_s, kMaxJitterS, s.sample_time_jitter_s, s.sample_time_jitter_s / 1000.0));
   return out;
 }
 
@@ -274,10 +289,12 @@ std::vector<std::string> consistency_warnings(const std::vector<std::string>& fi
                                               InputLimits::Consistency mode, const std::string& source) {
   if (findings.empty()) return {};
   if (mode == InputLimits::Consistency::kStrict)
-    throw InputError(fmt::format("{}: inconsistent input (input.consistency: strict): {}", source, findings.front()));
+    throw InputError(
+        fmt::format("{}: inconsistent input (input.consistency: strict): {}", source, findings.front()));
   std::vector<std::string> lines;
   for (const std::string& f : findings)
-    lines.push_back(fmt::format("sideslip: warning: {}: {} (input.consistency: strict refuses it)\n", source, f));
+    lines.push_back(
+        fmt::format("sideslip: warning: {}: {} (input.consistency: strict refuses it)\n", source, f));
   return lines;
 }
 

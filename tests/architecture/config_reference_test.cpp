@@ -193,7 +193,8 @@ TEST(ConfigReference, KeysBesideATableArePrintedAndInTheReadme) {
   for (const auto& [section, keys] : kKeysBesideTheTable) {
     for (const std::string& key : keys) {
       EXPECT_TRUE(printed.at(section).contains(key)) << section << "." << key;
-      EXPECT_NE(readme.find(fmt::format("| `{}.{}` |", section, key)), std::string::npos) << section << "." << key;
+      EXPECT_NE(readme.find(fmt::format("| `{}.{}` |", section, key)), std::string::npos)
+          << section << "." << key;
     }
   }
 }

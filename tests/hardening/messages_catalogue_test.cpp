@@ -20,16 +20,19 @@ const std::vector<BadInput>& catalogue() {
       // "must be <= 18446744073709551615 (got 1000.0)" for a count well inside the bound.
       {"SweepSeedsWrittenWithAnExponent",
        [](const ScratchDir& d) {
-         const std::string c = file(d, "s.json", "{\"seeds\": 1e3, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}]}");
+         const std::string c = file(
+             d, "s.json", "{\"seeds\": 1e3, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}]}");
          return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
        },
-       "s\\.json: key 'seeds': expected an integer, got 1000\\.0 \\(written with a fraction or exponent: write 1000\\)"},
+       "s\\.json: key 'seeds': expected an integer, got 1000\\.0 \\(written with a fraction or exponent: "
+       "write 1000\\)"},
       {"RunSeedWrittenWithAnExponent",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"seed\": 2.5e1}");
          return std::vector<std::string>{"run", kDlc, "--vehicle", kVehicle, "--config", c};
        },
-       "c\\.json: key 'seed': expected an integer, got 25\\.0 \\(written with a fraction or exponent: write 25\\)"},
+       "c\\.json: key 'seed': expected an integer, got 25\\.0 \\(written with a fraction or exponent: write "
+       "25\\)"},
       {"SeedBeyond64BitsStillNamesTheBound",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"seed\": 1e20}");
@@ -39,7 +42,8 @@ const std::vector<BadInput>& catalogue() {
       // "cannot create the output directory: File exists" for a symlink whose target is missing.
       {"DanglingOutSymlink",
        [](const ScratchDir& d) {
-         const std::string c = file(d, "s.json", "{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}]}");
+         const std::string c =
+             file(d, "s.json", "{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}]}");
          fs::create_symlink(d / "missing" / "dir", d / "out");
          return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
        },

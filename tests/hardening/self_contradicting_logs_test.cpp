@@ -42,7 +42,8 @@ std::string edit_columns(const std::string& csv, const std::vector<std::string>&
         chosen.push_back(std::find(columns.begin(), columns.end(), c.substr(c.find_first_not_of(' '))) !=
                          columns.end());
       header = false;
-    } else if (!cells.empty() && (std::isdigit(static_cast<unsigned char>(cells[0][0])) != 0 || cells[0][0] == '-')) {
+    } else if (!cells.empty() &&
+               (std::isdigit(static_cast<unsigned char>(cells[0][0])) != 0 || cells[0][0] == '-')) {
       for (std::size_t i = 0; i < cells.size() && i < chosen.size(); ++i)
         if (chosen[i]) cells[i] = edit(cells[i], row);
       ++row;
@@ -55,15 +56,16 @@ std::string edit_columns(const std::string& csv, const std::vector<std::string>&
 
 // The values of the named columns multiplied by `factor`.
 std::string scaled_columns(const std::string& csv, const std::vector<std::string>& columns, double factor) {
-  return edit_columns(csv, columns,
-                      [&](const std::string& cell, std::size_t) { return fmt::format("{:.9g}", std::stod(cell) * factor); });
+  return edit_columns(csv, columns, [&](const std::string& cell, std::size_t) {
+    return fmt::format("{:.9g}", std::stod(cell) * factor);
+  });
 }
 
 // Every value of the named columns from data row `from_row` on replaced by `value`.
-std::string set_columns(const std::string& csv, const std::vector<std::string>& columns, const std::string& value,
-                        std::size_t from_row = 0) {
-  return edit_columns(csv, columns,
-                      [&](const std::string& cell, std::size_t row) { return row >= from_row ? value : cell; });
+std::string set_columns(const std::string& csv, const std::vector<std::string>& columns,
+                        const std::string& value, std::size_t from_row = 0) {
+  return edit_columns(
+      csv, columns, [&](const std::string& cell, std::size_t row) { return row >= from_row ? value : cell; });
 }
 
 struct Contradiction {
@@ -82,27 +84,30 @@ const std::vector<Contradiction>& contradictions() {
   static const std::vector<Contradiction> cases = {
       {"VxInMpsUnderKmh",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"Vx", "Vy"}, 1.0 / 3.6)),
-                                         "--vehicle", kVehicle};
+         return std::vector<std::string>{
+             file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"Vx", "Vy"}, 1.0 / 3.6)), "--vehicle",
+             kVehicle};
        },
        "", "Vx looks like m/s labelled km/h: the wheel speeds agree with Vx × 3\\.6"},
       {"YawRateInRadPerSecondUnderDegPerSecond",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"AVz"}, kRadPerDeg)),
-                                         "--vehicle", kVehicle};
+         return std::vector<std::string>{
+             file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"AVz"}, kRadPerDeg)), "--vehicle",
+             kVehicle};
        },
        "", "ay against r·vx: .*the yaw rate looks like rad/s labelled deg/s"},
       {"AccelerationsInMps2UnderG",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
-             file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"Ax", "Ay"}, 9.80665)), "--vehicle", kVehicle};
+             file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"Ax", "Ay"}, 9.80665)), "--vehicle",
+             kVehicle};
        },
        "", "ay against r·vx: .*ay looks like m/s² labelled g"},
       {"SteerInRadWithoutAUnitsRow",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
-             file(d, "log.csv", scaled_columns(slurp(kNoUnits), {"Steer_L1", "Steer_R1"}, kRadPerDeg)), "--vehicle",
-             kVehicle};
+             file(d, "log.csv", scaled_columns(slurp(kNoUnits), {"Steer_L1", "Steer_R1"}, kRadPerDeg)),
+             "--vehicle", kVehicle};
        },
        "", "steer against r·L/vx in mild driving: .*the steer looks like rad read as deg"},
       {"WheelRadius3p8TimesTheLogs",
@@ -116,13 +121,20 @@ const std::vector<Contradiction>& contradictions() {
        },
        "", "wheel_radius_m \\([0-9.]+ m\\) looks 3\\.8× too large for this log's wheels"},
       {"AxAndAyMappedToOneColumn",
-       [](const ScratchDir&) { return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle}; },
+       [](const ScratchDir&) {
+         return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle};
+       },
        "\"columns\": {\"ax\": {\"column\": \"Ay\"}}", "ax and ay hold the same values at every sample"},
       {"LatencyOf40Seconds",
-       [](const ScratchDir&) { return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle}; },
-       "\"sensors\": {\"yaw_rate_latency_s\": 40}", "key 'sensors\\.yaw_rate_latency_s': 40 s .*40 ms is 0\\.04 s"},
+       [](const ScratchDir&) {
+         return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle};
+       },
+       "\"sensors\": {\"yaw_rate_latency_s\": 40}",
+       "key 'sensors\\.yaw_rate_latency_s': 40 s .*40 ms is 0\\.04 s"},
       {"JitterOf2Seconds",
-       [](const ScratchDir&) { return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle}; },
+       [](const ScratchDir&) {
+         return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle};
+       },
        "\"sensors\": {\"sample_time_jitter_s\": 2}", "key 'sensors\\.sample_time_jitter_s': 2 s"},
   };
   return cases;
@@ -130,8 +142,8 @@ const std::vector<Contradiction>& contradictions() {
 
 class SelfContradictingLog : public ::testing::TestWithParam<Contradiction> {};
 
-std::vector<std::string> with_config(std::vector<std::string> args, const ScratchDir& d, const std::string& keys,
-                                     bool strict) {
+std::vector<std::string> with_config(std::vector<std::string> args, const ScratchDir& d,
+                                     const std::string& keys, bool strict) {
   std::string json = "{" + keys;
   if (strict) json += std::string(keys.empty() ? "" : ", ") + "\"input\": {\"consistency\": \"strict\"}";
   json += "}";
@@ -147,8 +159,8 @@ TEST_P(SelfContradictingLog, IsAWarningNamingTheMistake) {
   const Outcome o = run_sideslip(with_config(c.make(dir), dir, c.config_json, false), dir.path());
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_FALSE(o.out.empty());
-  EXPECT_TRUE(contains_regex(o.err, "sideslip: warning: [^\n]*" + c.warning +
-                                        "[^\n]*\\(input\\.consistency: strict refuses it\\)"))
+  EXPECT_TRUE(contains_regex(
+      o.err, "sideslip: warning: [^\n]*" + c.warning + "[^\n]*\\(input\\.consistency: strict refuses it\\)"))
       << "expected /" << c.warning << "/ in a warning:\n"
       << o.err;
 }
@@ -169,8 +181,9 @@ const std::vector<BadInput>& absurd_values() {
   static const std::vector<BadInput> cases = {
       {"TruthBeta1e308Deg",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"run", file(d, "log.csv", set_columns(slurp(kWithUnits), {"Beta"}, "1e308", 100)),
-                                         "--vehicle", kVehicle};
+         return std::vector<std::string>{
+             "run", file(d, "log.csv", set_columns(slurp(kWithUnits), {"Beta"}, "1e308", 100)), "--vehicle",
+             kVehicle};
        },
        "log\\.csv:103: beta \\(column 'Beta'\\) is 1e\\+308 deg: a sideslip angle lies within ±180 deg"},
       {"RecordedEstimateBeyond180Deg",
@@ -180,7 +193,8 @@ const std::vector<BadInput>& absurd_values() {
          const std::string c = file(d, "c.json",
                                     "{\"estimators\": {\"ids\": [\"rec\"], \"recorded\": {\"rec\": "
                                     "{\"column\": \"Steer_SW\", \"unit\": \"deg\"}}}}");
-         return std::vector<std::string>{"run", file(d, "log.csv", csv), "--vehicle", kVehicle, "--config", c};
+         return std::vector<std::string>{"run", file(d, "log.csv", csv), "--vehicle", kVehicle, "--config",
+                                         c};
        },
        "log\\.csv:53: estimators\\.recorded\\.rec \\(column 'Steer_SW'\\) is 400 deg"},
       {"ExternalEstimatorAnswers1e300",
@@ -189,24 +203,28 @@ const std::vector<BadInput>& absurd_values() {
          fs::permissions(script, fs::perms::owner_all);
          const std::string c = file(d, "c.json",
                                     "{\"estimators\": {\"ids\": [\"x\"], \"external\": {\"x\": "
-                                    "{\"command\": [\"" + script + "\"]}}}}");
+                                    "{\"command\": [\"" +
+                                        script + "\"]}}}}");
          return std::vector<std::string>{"run", kWithUnits, "--vehicle", kVehicle, "--config", c};
        },
        "beta_rad 1e\\+300 is not a sideslip angle"},
       {"EveryStepBelowTheMinimumSpeed",
        [](const ScratchDir& d) {
-         const std::string csv = set_columns(slurp(kWithUnits),
-                                             {"Vx", "Vy", "Beta", "AVy_L1", "AVy_R1", "AVy_L2", "AVy_R2"}, "0");
-         return std::vector<std::string>{"run", file(d, "log.csv", csv), "--vehicle", kVehicle,
+         const std::string csv = set_columns(
+             slurp(kWithUnits), {"Vx", "Vy", "Beta", "AVy_L1", "AVy_R1", "AVy_L2", "AVy_R2"}, "0");
+         return std::vector<std::string>{"run",     file(d, "log.csv", csv),   "--vehicle", kVehicle,
                                          "--trace", (d / "trace.csv").string()};
        },
-       "log\\.csv: no valid step to score: every scored step of every estimator was a fault \\(0 of 201\\) or "
+       "log\\.csv: no valid step to score: every scored step of every estimator was a fault \\(0 of 201\\) "
+       "or "
        "below the estimator's minimum speed \\(201 of 201"},
       {"EveryStepBelowTheMinimumSpeedInASweep",
        [](const ScratchDir& d) {
-         const std::string csv = set_columns(slurp(kWithUnits), {"Vx", "Vy", "Beta", "AVy_L1", "AVy_R1", "AVy_L2", "AVy_R2"}, "0");
+         const std::string csv = set_columns(
+             slurp(kWithUnits), {"Vx", "Vy", "Beta", "AVy_L1", "AVy_R1", "AVy_L2", "AVy_R2"}, "0");
          const std::string log = file(d, "log.csv", csv);
-         const std::string c = file(d, "s.json", "{\"seeds\": 1, \"cases\": [{\"name\": \"stop\", \"file\": \"" + log + "\"}]}");
+         const std::string c = file(
+             d, "s.json", "{\"seeds\": 1, \"cases\": [{\"name\": \"stop\", \"file\": \"" + log + "\"}]}");
          return std::vector<std::string>{"sweep", c, "--out", (d / "out").string(), "--jobs", "1"};
        },
        "case 'stop', seed index 0: no valid step to score"},

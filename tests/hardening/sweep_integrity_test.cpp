@@ -20,11 +20,10 @@ const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
 const std::string kLog = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 
 std::string sweep_config(const ScratchDir& d, const std::string& case_name = "c") {
-  const nlohmann::json j = {
-      {"seeds", 2},
-      {"proposed", "fw"},
-      {"run", {{"vehicle", kVehicle}, {"estimators", {{"ids", {"aoki", "fw"}}}}}},
-      {"cases", {{{"name", case_name}, {"file", kLog}}}}};
+  const nlohmann::json j = {{"seeds", 2},
+                            {"proposed", "fw"},
+                            {"run", {{"vehicle", kVehicle}, {"estimators", {{"ids", {"aoki", "fw"}}}}}},
+                            {"cases", {{{"name", case_name}, {"file", kLog}}}}};
   return file(d, "s.json", j.dump());
 }
 
@@ -64,7 +63,8 @@ TEST(SweepIntegrity, MergeRefusesImpossibleRecords) {
   const fs::path shard = d / "shards" / "shard_1_of_2.json";
   const std::string original = slurp(shard);
   // The shards as written merge.
-  const Outcome good = run_sideslip({"merge", (d / "shards").string(), "--out", (d / "ok").string()}, d.path());
+  const Outcome good =
+      run_sideslip({"merge", (d / "shards").string(), "--out", (d / "ok").string()}, d.path());
   ASSERT_EQ(good.code, 0) << good.err;
   const std::vector<std::pair<std::string, double>> edits = {
       {"max_abs_deg", 0.0}, {"mean_abs_deg", -0.5}, {"rms_deg", 1e-9}, {"p95_abs_deg", -1.0}};
@@ -72,7 +72,8 @@ TEST(SweepIntegrity, MergeRefusesImpossibleRecords) {
     nlohmann::json j = nlohmann::json::parse(original);
     j["runs"][0]["results"][0][key] = value;
     write_file(shard, j.dump() + "\n");
-    const Outcome o = run_sideslip({"merge", (d / "shards").string(), "--out", (d / "bad").string()}, d.path());
+    const Outcome o =
+        run_sideslip({"merge", (d / "shards").string(), "--out", (d / "bad").string()}, d.path());
     EXPECT_EQ(o.code, 2) << key << ": " << o.err;
     EXPECT_NE(o.err.find("shard_1_of_2.json: run "), std::string::npos) << o.err;
     EXPECT_NE(o.err.find("impossible record: "), std::string::npos) << o.err;
@@ -91,8 +92,8 @@ TEST(SweepIntegrity, MergeRefusesShardsOfTwoVersionsOfAnInput) {
                             {"cases", {{{"name", "c"}, {"file", log}}}}};
   const std::string config = file(d, "s.json", j.dump());
   const auto shard = [&](const std::string& k) {
-    const Outcome o = run_sideslip({"sweep", config, "--out", (d / "shards").string(), "--shard", k, "--jobs", "1"},
-                                   d.path());
+    const Outcome o = run_sideslip(
+        {"sweep", config, "--out", (d / "shards").string(), "--shard", k, "--jobs", "1"}, d.path());
     ASSERT_EQ(o.code, 0) << o.err;
   };
   shard("1/2");
@@ -101,7 +102,8 @@ TEST(SweepIntegrity, MergeRefusesShardsOfTwoVersionsOfAnInput) {
   ASSERT_TRUE(written.contains("inputs"));
   EXPECT_TRUE(written["inputs"].contains(log));
   EXPECT_TRUE(written["inputs"].contains(config));
-  const Outcome same = run_sideslip({"merge", (d / "shards").string(), "--out", (d / "ok").string()}, d.path());
+  const Outcome same =
+      run_sideslip({"merge", (d / "shards").string(), "--out", (d / "ok").string()}, d.path());
   ASSERT_EQ(same.code, 0) << same.err;
   // The log edited (one value), then the second shard run again.
   std::string edited = slurp(log);
@@ -110,10 +112,12 @@ TEST(SweepIntegrity, MergeRefusesShardsOfTwoVersionsOfAnInput) {
   edited.replace(at, 4, "80.1");
   write_file(log, edited);
   shard("2/2");
-  const Outcome mixed = run_sideslip({"merge", (d / "shards").string(), "--out", (d / "bad").string()}, d.path());
+  const Outcome mixed =
+      run_sideslip({"merge", (d / "shards").string(), "--out", (d / "bad").string()}, d.path());
   EXPECT_EQ(mixed.code, 2) << mixed.err;
   EXPECT_NE(mixed.err.find("shard_1_of_2.json (shard 1/2) and "), std::string::npos) << mixed.err;
-  EXPECT_NE(mixed.err.find("were computed on different versions of '" + log + "'"), std::string::npos) << mixed.err;
+  EXPECT_NE(mixed.err.find("were computed on different versions of '" + log + "'"), std::string::npos)
+      << mixed.err;
   EXPECT_FALSE(fs::exists(d / "bad" / "results.json"));
 }
 

@@ -56,7 +56,8 @@ std::vector<ShippedLog> shipped_logs() {
             << p << " case " << config.cases[c].name << " point " << point << ": "
             << sensor_settings_findings(run.sensors).front();
         if (point == 0 && !config.cases[c].file.empty())
-          out.push_back({config.cases[c].file, run, fmt::format("{} case '{}'", p.string(), config.cases[c].name)});
+          out.push_back(
+              {config.cases[c].file, run, fmt::format("{} case '{}'", p.string(), config.cases[c].name)});
       }
     }
   }
@@ -118,10 +119,12 @@ void scale(std::vector<double>& v, double factor) {
 }
 
 // The one finding about `signal`, which must contain `mistake`.
-void expect_finding(const Trace& t, const VehicleParams& v, const std::string& signal, const std::string& mistake) {
+void expect_finding(const Trace& t, const VehicleParams& v, const std::string& signal,
+                    const std::string& mistake) {
   const std::vector<std::string> findings = log_consistency_findings(t, v);
   bool found = false;
-  for (const std::string& f : findings) found = found || (f.starts_with(signal) && f.find(mistake) != std::string::npos);
+  for (const std::string& f : findings)
+    found = found || (f.starts_with(signal) && f.find(mistake) != std::string::npos);
   std::string all;
   for (const std::string& f : findings) all += "\n  " + f;
   EXPECT_TRUE(found) << "expected '" << signal << "...: " << mistake << "' among:" << all;
@@ -163,14 +166,16 @@ TEST(LogConsistency, WheelSpeedsInMpsLabelledKmhAreNamed) {
     scale(d.trace.wheel_speed_mps[w], d.vehicle.wheel_radius_m / 3.6);  // linear speeds read as km/h
     d.trace.wheel_spin_rad_s[w].clear();
   }
-  expect_finding(d.trace, d.vehicle, "Vx against the wheel speeds", "the wheel speeds look like m/s labelled km/h");
+  expect_finding(d.trace, d.vehicle, "Vx against the wheel speeds",
+                 "the wheel speeds look like m/s labelled km/h");
 }
 
 TEST(LogConsistency, AWheelRadiusOffIsNamedWithItsFactor) {
   Dlc d = dlc();
   d.vehicle.wheel_radius_m *= 3.8;
   expect_finding(d.trace, d.vehicle, "Vx against the wheel speeds", "wheel_radius_m");
-  expect_finding(d.trace, d.vehicle, "Vx against the wheel speeds", "looks 3.8× too large for this log's wheels");
+  expect_finding(d.trace, d.vehicle, "Vx against the wheel speeds",
+                 "looks 3.8× too large for this log's wheels");
 }
 
 TEST(LogConsistency, YawRateInRadPerSecondLabelledDegPerSecondIsNamed) {
@@ -247,14 +252,17 @@ TEST(LogConsistency, LatencyAndJitterImplausibleInSizeNameTheirKeys) {
 
 TEST(LogConsistency, StrictMakesTheFirstFindingAnErrorNamingTheSource) {
   const std::vector<std::string> findings = {"ay against r·vx: first", "second"};
-  const std::vector<std::string> warn = consistency_warnings(findings, InputLimits::Consistency::kWarn, "log.csv");
+  const std::vector<std::string> warn =
+      consistency_warnings(findings, InputLimits::Consistency::kWarn, "log.csv");
   ASSERT_EQ(warn.size(), 2u);
-  EXPECT_EQ(warn[0], "sideslip: warning: log.csv: ay against r·vx: first (input.consistency: strict refuses it)\n");
+  EXPECT_EQ(warn[0],
+            "sideslip: warning: log.csv: ay against r·vx: first (input.consistency: strict refuses it)\n");
   try {
     consistency_warnings(findings, InputLimits::Consistency::kStrict, "log.csv");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "log.csv: inconsistent input (input.consistency: strict): ay against r·vx: first");
+    EXPECT_EQ(std::string(e.what()),
+              "log.csv: inconsistent input (input.consistency: strict): ay against r·vx: first");
   }
 }
 

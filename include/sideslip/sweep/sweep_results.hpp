@@ -5,8 +5,8 @@
 // run. A shard writes shard_K_of_N.json (here); results.json, results.csv and tables.md are reports
 // (reports/sweep_result_files.hpp, reports/paper_tables.hpp).
 #include <cstddef>
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

@@ -34,11 +34,11 @@ inline constexpr std::size_t kMinConsistencySamples = 10;
 
 // The figures the checks compare with their bands (nullopt: too few qualifying samples).
 struct LogConsistencyFigures {
-  std::optional<double> wheel_over_vx;          // median (mean wheel speed) / vx
-  bool wheel_from_spin = false;                 // the wheel speeds are ω · wheel_radius_m
-  std::optional<double> ay_over_r_vx;           // least-squares gain of ay on r·vx
-  std::optional<double> ax_over_dvx_dt;         // least-squares gain of ax on v̇x − r vy
-  std::optional<double> steer_over_kinematic;   // least-squares gain of δ on r·L/vx, mild driving
+  std::optional<double> wheel_over_vx;         // median (mean wheel speed) / vx
+  bool wheel_from_spin = false;                // the wheel speeds are ω · wheel_radius_m
+  std::optional<double> ay_over_r_vx;          // least-squares gain of ay on r·vx
+  std::optional<double> ax_over_dvx_dt;        // least-squares gain of ax on v̇x − r vy
+  std::optional<double> steer_over_kinematic;  // least-squares gain of δ on r·L/vx, mild driving
   double p99_abs_ax_mps2 = 0.0, p99_abs_ay_mps2 = 0.0, p99_abs_yaw_rate_rad_s = 0.0;
   double p99_abs_steer_rad = 0.0, p99_vx_mps = 0.0;
 };
