@@ -25,11 +25,13 @@
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/text_file.hpp"
 #include "sideslip/reports/run_report.hpp"
-#include "sideslip/truth/truth_source.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
+#include "sideslip/truth/log_consistency.hpp"
+#include "sideslip/truth/truth_source.hpp"
 #include "sideslip/units.hpp"
 #include "used_files.hpp"
 #include "whole_number_flag.hpp"
+#include "window_source.hpp"
 
 namespace sideslip::cli {
 namespace {
@@ -127,11 +129,15 @@ void run(const RunOptions& o) {
   check_output_targets(outputs, inputs);
   print_log(used_files_line("sideslip", vehicle_file, default_vehicle, config_file));
   const VehicleParams vehicle = load_vehicle_file(vehicle_file).params;
+  // Settings plausible in form but not in size (a latency of 40 s where 40 ms was meant).
+  const std::vector<std::string> settings_warnings = consistency_warnings(
+      sensor_settings_findings(config.sensors), config.input.consistency, o.config.value_or("run config"));
 
   // Build the estimators first: an unknown id or bad setting is reported before any file is read.
   EstimatorSet estimators(config, vehicle);
   const TruthAtPeriod truth =
-      read_truth(log_file_spec(file, config), config, vehicle, o.from_s || o.to_s ? "--from/--to" : "key 'window'");
+      read_truth(log_file_spec(file, config), config, vehicle,
+                 window_source(config.window, o.from_s.has_value(), o.to_s.has_value()));
   const Trace& truth_at_T = truth.at_period.trace;
   // A step is scored when t − t0 ≥ the settling time (eval/runner.cpp): none would be scored, and every
   // metric would read 0.000, when the maneuver is not longer than that.
@@ -142,6 +148,8 @@ void run(const RunOptions& o) {
         o.config ? *o.config + ": " : std::string(), config.metrics.settling_time_s, file, scored_span_s));
   }
   for (const TimeGap& gap : truth.accepted_gaps) print_log(accepted_gap_warning(file, gap));
+  for (const std::string& line : settings_warnings) print_log(line);
+  for (const std::string& line : truth.consistency_warnings) print_log(line);
   print_log(fmt::format("sideslip: {}: {} rows{}, {} steps at T = {} s ({}), speed source {}, seed {}\n",
                         is_standard_input(file) ? kStandardInputName : file, truth.file_rows, window_note(truth.at_period, config.window), truth_at_T.size(),
                         config.estimators.period_s,
@@ -161,6 +169,24 @@ void run(const RunOptions& o) {
         "deg/s, ax {:.4f} m/s2, ay {:.4f} m/s2, steer {:.4f} deg (removed)\n",
         to_string(config.calibration.mode), calibration.start_s, calibration.end_s, calibration.samples,
         units::rad_to_deg(off.yaw_rate_rad_s), off.ax_mps2, off.ay_mps2, units::rad_to_deg(off.steer_rad)));
+  }
+  // Errors of a run whose every step was invalid would read as if the estimates were exact (0.000).
+  const auto invalid = [](const Metrics& m) { return m.counts.every_step_invalid(); };
+  if (!result.metrics.empty() && std::all_of(result.metrics.begin(), result.metrics.end(), invalid)) {
+    const StepCounts& c = result.metrics.front().counts;
+    throw InputError(fmt::format(
+        "{}: no valid step to score: every scored step of every estimator was a fault ({} of {}) or below "
+        "the "
+        "estimator's minimum speed ({} of {}, estimators.min_speed_mps); the errors would measure the held "
+        "initial state",
+        file, c.fault_steps, c.steps, c.low_speed_steps, c.steps));
+  }
+  for (const Metrics& m : result.metrics) {
+    if (invalid(m))
+      print_log(
+          fmt::format("sideslip: warning: {}: {}: every scored step was a fault or below its minimum speed: "
+                      "its errors measure the held initial state, not an estimate\n",
+                      file, m.estimator));
   }
   if (recorder) write_file_atomically(*o.trace, recorder->to_csv(config_json), inputs);
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <string>
 #include <thread>
@@ -15,7 +16,7 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "estimator_input_files.hpp"
-#include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/config/sweep_config.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/reports/sweep_output.hpp"
@@ -23,6 +24,8 @@
 #include "sideslip/sweep/sweep.hpp"
 #include "sideslip/config/sweep_config.hpp"
 #include "used_files.hpp"
+#include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/reports/sweep_manifest.hpp"
 #include "whole_number_flag.hpp"
 
 namespace sideslip::cli {
@@ -95,10 +98,9 @@ void run_sweep_command(const SweepArgs& args) {
   if (args.shard) options.shard = parse_shard(*args.shard, "--shard");
   const std::string out = args.out.value_or(fmt::format("out/{}", config.name));
   const std::vector<std::string> inputs = sweep_input_files(args.config, config);
-  check_output_targets(options.shard.count > 1
-                           ? std::vector<std::string>{shard_output_path(out, options.shard.index,
-                                                                        options.shard.count)}
-                           : sweep_output_paths(out),
+  check_output_targets(options.shard.count > 1 ? std::vector<std::string>{shard_output_path(
+                                                     out, options.shard.index, options.shard.count)}
+                                               : sweep_output_paths(out),
                        inputs);
   print_log(sweep_used_files_line(locate_input_file(args.config), sweep_vehicle_files(config)));
   const bool tty = isatty(fileno(stderr)) != 0;
@@ -112,10 +114,17 @@ void run_sweep_command(const SweepArgs& args) {
   // own (shard_K_of_N.json), so the shards of one sweep may run side by side into one directory.
   std::optional<SweepOutputLock> lock;
   if (options.shard.count == 1) lock.emplace(out);
+  // A shard records each input's hash (taken before the runs read them), so that merge refuses shards
+  // computed on two versions of one file.
+  std::map<std::string, std::string> input_hashes;
+  if (options.shard.count > 1)
+    for (const std::string& f : inputs) input_hashes.try_emplace(f, fnv1a64_hex(fnv1a64_of_file(f)));
   const auto start = std::chrono::steady_clock::now();
-  const SweepResults results = run_sweep(config, options);
+  SweepResults results = run_sweep(config, options);
+  for (const std::string& line : results.warnings) print_log(line);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.shard.count > 1) {
+    results.input_hashes = std::move(input_hashes);
     const std::string path = write_shard_output(out, results, inputs);
     print_log(fmt::format("sweep: shard {}/{}: {} of {} runs in {:.2f} s with {} jobs -> {}\n",
                           options.shard.index, options.shard.count, results.runs.size(), results.total_runs,
