@@ -51,21 +51,22 @@ const FusionSettings& checked(const FusionSettings& f) {
 // symmetric positive semi-definite whatever the rounding. Expanded, with ph = P Hᵀ and S = H ph + R,
 //   P = P − K phᵀ − ph Kᵀ + S K Kᵀ
 // exactly for any gain K (no K = ph/S assumed), in n² operations instead of two n³ products, and
-// symmetric by construction. Returns false (no update) when S is not a positive finite number.
-struct ScalarUpdate {
-  bool valid = false;
-  double innovation_variance = 0.0;
-  State gain = State::Zero();
-};
-// `held` (≥ 0): a state whose gain is set to 0, not updated by this measurement (the others' gains stay
-// optimal; its covariance with them follows from the Joseph form).
+// symmetric by construction. Returns invalid (no update) when S is not a positive finite number.
+// `learns`: the states this measurement may move; the others' gains are 0 (Schmidt–Kalman consider
+// states: S. F. Schmidt, "Application of state-space methods to navigation problems", Advances in Control
+// Systems 3, 1966; the others' gains stay optimal and their covariance with the held ones follows from
+// the Joseph form, which holds for any gain). A held state i keeps x_i and P_ii exactly: with K_i = 0
+// the (i, i) term is P_ii − 0 − 0 + 0.
+using fusion::ScalarUpdate;
 ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph, double innovation,
-                           double variance, int held = -1) {
+                           double variance, const fusion::StateMask& learns) {
   ScalarUpdate out;
   out.innovation_variance = h_ph + variance;  // S = H P Hᵀ + R
   if (!(out.innovation_variance > 0.0) || !std::isfinite(out.innovation_variance)) return out;
   out.gain = ph / out.innovation_variance;  // K
-  if (held >= 0) out.gain(held) = 0.0;
+  for (int i = 0; i < fusion::kStateSize; ++i) {
+    if (!learns[i]) out.gain(i) = 0.0;
+  }
   x += out.gain * innovation;
   const State s_gain = out.innovation_variance * out.gain;  // S K
   for (int j = 0; j < fusion::kStateSize; ++j) {
@@ -78,6 +79,10 @@ ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph
   out.valid = true;
   return out;
 }
+
+constexpr fusion::StateMask kAllStates = {true, true, true, true, true, true, true};
+constexpr fusion::StateMask kMovingStates = {true, true, false, false, false, false, false};
+static_assert(fusion::kStateSize == 7, "one flag per state above");
 
 // F P Fᵀ for the fusion model's F, whose rows below kVy are those of the identity (random walks):
 // F = I + E with E nonzero in its first two rows only, so F P Fᵀ = P + E P + P Eᵀ + E P Eᵀ, and only
@@ -155,18 +160,20 @@ void FusionEkf::reset(const Measurement& first) {
   prior_covariance_ = Covariance::Zero();
   prior_covariance_(fusion::kVx, fusion::kVx) = fusion_.initial_vx_std_mps * fusion_.initial_vx_std_mps;
   prior_covariance_(fusion::kVy, fusion::kVy) = fusion_.initial_vy_std_mps * fusion_.initial_vy_std_mps;
+  // A state switched off keeps its prior value exactly: P0 = 0 (and its walk is never applied, step 6).
+  const auto prior_variance = [](bool adapted, double std) { return adapted ? std * std : 0.0; };
   prior_covariance_(fusion::kAyBias, fusion::kAyBias) =
-      fusion_.initial_bias_std_mps2 * fusion_.initial_bias_std_mps2;
+      prior_variance(fusion_.adapt_ay_bias, fusion_.initial_bias_std_mps2);
   prior_covariance_(fusion::kAyScale, fusion::kAyScale) =
-      fusion_.initial_scale_std * fusion_.initial_scale_std;
+      prior_variance(fusion_.adapt_ay_scale, fusion_.initial_scale_std);
   prior_covariance_(fusion::kRoadGravity, fusion::kRoadGravity) =
       fusion_.initial_road_gravity_std_mps2 * fusion_.initial_road_gravity_std_mps2;
   prior_state_(fusion::kFriction) = fusion_.initial_friction;
   prior_covariance_(fusion::kFriction, fusion::kFriction) =
-      fusion_.initial_friction_std * fusion_.initial_friction_std;
+      prior_variance(fusion_.adapt_friction, fusion_.initial_friction_std);
   prior_state_(fusion::kCorneringScale) = 1.0;
   prior_covariance_(fusion::kCorneringScale, fusion::kCorneringScale) =
-      fusion_.initial_cornering_scale_std * fusion_.initial_cornering_scale_std;
+      prior_variance(fusion_.adapt_cornering_scale, fusion_.initial_cornering_scale_std);
   posterior_state_ = prior_state_;
   posterior_covariance_ = prior_covariance_;
   initial_covariance_ = prior_covariance_;
@@ -177,6 +184,8 @@ void FusionEkf::reset(const Measurement& first) {
   max_variance_(fusion::kVy) = std::max(max_variance_(fusion::kVy), 100.0);
   monitor_.clear();
   innovation_ratio_ = 1.0;
+  excited_ = kMovingStates;
+  friction_floor_ = fusion_.min_friction;
   yaw_rate_noise_.reset();
   ax_noise_.reset();
   ay_noise_.reset();
@@ -191,95 +200,21 @@ Estimate FusionEkf::step(const Measurement& m) {
   if (!detail::valid_sample(m)) {
     return detail::held_after_fault(last_);
   }
-  // 1b. The sensors' noise as measured (difference_noise_estimator.hpp). Each signal's white variance
-  // σ̂² against the one the model expects, σ_ref²: σr², σa², and for ay,m the linear-range tire-model
-  // variance σ0² (v_tire contains n_ay; the saturation part (σsat ρ²)² stands for the brush law's
-  // systematic error near the limit, slow on a real car, not in second differences; on the REVS
-  // calibration part σ0² as the reference gave 0.255 / 1.31°, R2,nom(ρ) averaged alike 0.395 / 3.18°).
-  // With q = σ̂²/σ_ref², the excess
-  //   (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
-  // is noise the settings do not know of, added to Q (and for ay to R2): all of it beyond q = κ,
-  // continuous, and only (q − 1)² σ_ref²/(κ − 1) where σ̂² scatters around σ_ref² on consistent data
-  // (about ±20 %; a plain max(0, σ̂² − σ_ref²) would inflate Q there).
-  if (fusion_.measured_input_noise) {
-    input_noise_(fusion::kYawRateNoise) =
-        nominal_input_noise_(fusion::kYawRateNoise) +
-        measured_excess(nominal_input_noise_(fusion::kYawRateNoise), yaw_rate_noise_.add(m.yaw_rate_rad_s));
-    input_noise_(fusion::kAxNoise) =
-        nominal_input_noise_(fusion::kAxNoise) +
-        measured_excess(nominal_input_noise_(fusion::kAxNoise), ax_noise_.add(m.ax_mps2));
-    ay_excess_noise_ = measured_excess(square(fusion_.tire_model_noise_mps2), ay_noise_.add(m.ay_mps2));
-    input_noise_(fusion::kAyNoise) = nominal_input_noise_(fusion::kAyNoise) + ay_excess_noise_;
-  }
-  Estimate out;
-  // 2. Low speed: slip angles and β = vy/vx are meaningless.
-  if (m.speed_mps < settings_.min_speed_mps) {
-    prior_state_(fusion::kVx) = std::max(m.speed_mps, 0.0);
-    posterior_state_ = prior_state_;
-    posterior_covariance_ = prior_covariance_;
-    out.vx_mps = prior_state_(fusion::kVx);
-    out.vy_mps = prior_state_(fusion::kVy);
-    out.beta_rad = 0.0;
-    out.gates.set(GateReason::kLowSpeed);
-    fill_states(out);
-    last_ = out;
-    return out;
-  }
+  measure_input_noise(m);
+  if (m.speed_mps < settings_.min_speed_mps) return hold_at_low_speed(m);
 
   State x = prior_state_;
   Covariance p = prior_covariance_;
-
-  // 3. Speed update: y1 = vx,t, H1 = [1 0 0 0], R1 = σv² (paper eqs 15-17, 22-24).
   const double speed_innovation = m.speed_mps - x(fusion::kVx);
-  const State p_h_speed = p.col(fusion::kVx);  // P H1ᵀ with H1 = e_vx
-  const ScalarUpdate speed = scalar_update(x, p, p_h_speed, p_h_speed(fusion::kVx), speed_innovation,
-                                           fusion_.speed_noise_mps * fusion_.speed_noise_mps);
-
-  // 4. Tire-model pseudo-measurement: y2 = ay,m, h(x), H2 from fusion_model.hpp.
-  bool tire_valid = false;
-  bool diverged = false;
-  ScalarUpdate tire;
-  double tire_innovation = Estimate::kNaN;  // NaN: not formed (v̂x below the minimum speed)
+  const ScalarUpdate speed = update_speed(m, x, p);
+  TireUpdate tire;
   if (x(fusion::kVx) >= settings_.min_speed_mps) {
-    const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
-    // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
-    const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
-    tire_innovation = m.ay_mps2 - lateral.ay_mps2;  // ν2
-    double variance = nominal_variance;
-    const State p_h_tire = p * lateral.jacobian.transpose();  // P H2ᵀ
-    const double h_p_h_tire = lateral.jacobian.dot(p_h_tire);
-    const double nominal_s = h_p_h_tire + nominal_variance;
-    if (fusion_.consistency_monitor && nominal_s > 0.0 && std::isfinite(nominal_s)) {
-      diverged = monitor_.add(tire_innovation * tire_innovation / nominal_s);
-    }
-    if (fusion_.adaptive_tire_noise) {
-      const double weight = std::min(1.0, settings_.period_s / fusion_.innovation_window_s);
-      if (nominal_s > 0.0 && std::isfinite(nominal_s)) {
-        innovation_ratio_ += weight * (tire_innovation * tire_innovation / nominal_s - innovation_ratio_);
-      }
-      variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
-    }
-    // k learns only where the tire force it scales is signal: ∂h/∂k is computed from the measured δ and
-    // r, so on a straight it is their noise alone, uncorrelated with ay,m, and regressing ay,m on it pulls
-    // k towards 0 (errors-in-variables attenuation, var(g)/(var(g) + var(n)); Söderström, "Errors-in-
-    // variables methods in system identification", Automatica 43(6), 2007). Below |∂h/∂k| = σ0, the
-    // linear-range model error, k's gain is 0 (a consider state for this update; the Joseph form holds
-    // for any gain). Seen on configs/mismatch.json: k̂ fell from 1 to 0.71 on the 5 s straight before
-    // the first steer of the µ = 1.0 slalom at 50 km/h (truth k = 1.18).
-    const bool cornering_scale_excited =
-        std::abs(lateral.jacobian(fusion::kCorneringScale)) >= fusion_.tire_model_noise_mps2;
-    tire = scalar_update(x, p, p_h_tire, h_p_h_tire, tire_innovation, variance,
-                         cornering_scale_excited ? -1 : fusion::kCorneringScale);
-    tire_valid = tire.valid;
-    // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).
-    // The tires delivered the measured acceleration, so their peak is at least that: µ ≥ |a_m|/g.
-    const double friction_floor =
-        std::clamp(utilised_friction(m), fusion_.min_friction, fusion_.max_friction);
-    x(fusion::kFriction) = std::clamp(x(fusion::kFriction), friction_floor, fusion_.max_friction);
-    x(fusion::kCorneringScale) =
-        std::clamp(x(fusion::kCorneringScale), fusion_.min_cornering_scale, fusion_.max_cornering_scale);
+    tire = update_tire(m, x, p);
+  } else {
+    excited_ = kMovingStates;
   }
 
+  Estimate out;
   if (!x.allFinite() || !p.allFinite()) {
     // Numerical breakdown (not expected): restart from the measurement rather than emit NaN.
     reset(m);
@@ -287,22 +222,11 @@ Estimate FusionEkf::step(const Measurement& m) {
     out.gates.set(GateReason::kFault);
     return out;
   }
-  if (fusion_.consistency_monitor && (diverged || !covariance_healthy(p, max_variance_))) {
-    // The windowed NIS left its χ² bound or P is unhealthy: the filter has diverged. vy, the fast state
-    // that went wrong, restarts at the dynamic solution from this measurement; the slow parameters
-    // (b, s, µ, k, g_y) keep what they learned, their covariance back to the prior's so that they
-    // re-learn quickly; the window refills before the next test. (Restarting them at the prior too, the
-    // first design, gave 31 instead of 33 of 40 lowest in configs/beyond.json at the time. On the
-    // simulator's banked DLC told a wrong stiffness the restart brings the error back to that of a run told
-    // the right one: tests/fusion/consistency_recovery_test.cpp. Where no state can resolve the conflict it
-    // fires once per window and does not help: fusion_ekf_test.cpp.)
-    const double vx = x(fusion::kVx);
-    x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, vx);
-    p = initial_covariance_;
-    p(fusion::kVx, fusion::kVx) = fusion_.speed_noise_mps * fusion_.speed_noise_mps;
-    monitor_.clear();
-    innovation_ratio_ = 1.0;
-    tire_valid = false;  // the prediction below then carries no correlated-noise term of a discarded update
+  bool tire_applied = tire.valid;
+  if (fusion_.consistency_monitor && fusion_.consistency_resets &&
+      (tire.diverged || !covariance_healthy(p, max_variance_))) {
+    restart(m, x, p);
+    tire_applied = false;  // the prediction then carries no correlated-noise term of a discarded update
     out.gates.set(GateReason::kReset);
   }
   posterior_state_ = x;
@@ -310,46 +234,192 @@ Estimate FusionEkf::step(const Measurement& m) {
 
   // 5. The record.
   fill_record(out, x, p, {speed_innovation, speed.innovation_variance, speed.valid, speed.valid},
-              {tire_innovation, tire.innovation_variance, tire.valid, tire_valid});
+              {tire.innovation, tire.innovation_variance, tire.valid, tire_applied});
   out.gain = {speed.gain(fusion::kVx), speed.gain(fusion::kVy)};
 
-  // 6. Prediction to k+1 with the inputs of step k.
+  predict(m, tire, tire_applied);
+  last_ = out;
+  return out;
+}
+
+// 1b. The sensors' noise as measured (difference_noise_estimator.hpp). Each signal's white variance
+// σ̂² against the one the model expects, σ_ref²: σr², σa², and for ay,m the linear-range tire-model
+// variance σ0² (v_tire contains n_ay; the saturation part (σsat ρ²)² stands for the brush law's
+// systematic error near the limit, slow on a real car, not in second differences; on the REVS
+// calibration part σ0² as the reference gave 0.255 / 1.31°, R2,nom(ρ) averaged alike 0.395 / 3.18°).
+// With q = σ̂²/σ_ref², the excess
+//   (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
+// is noise the settings do not know of, added to Q (and for ay to R2): all of it beyond q = κ,
+// continuous, and only (q − 1)² σ_ref²/(κ − 1) where σ̂² scatters around σ_ref² on consistent data
+// (about ±20 %; a plain max(0, σ̂² − σ_ref²) would inflate Q there).
+void FusionEkf::measure_input_noise(const Measurement& m) {
+  if (!fusion_.measured_input_noise) return;
+  input_noise_(fusion::kYawRateNoise) =
+      nominal_input_noise_(fusion::kYawRateNoise) +
+      measured_excess(nominal_input_noise_(fusion::kYawRateNoise), yaw_rate_noise_.add(m.yaw_rate_rad_s));
+  input_noise_(fusion::kAxNoise) =
+      nominal_input_noise_(fusion::kAxNoise) +
+      measured_excess(nominal_input_noise_(fusion::kAxNoise), ax_noise_.add(m.ax_mps2));
+  ay_excess_noise_ = measured_excess(square(fusion_.tire_model_noise_mps2), ay_noise_.add(m.ay_mps2));
+  input_noise_(fusion::kAyNoise) = nominal_input_noise_(fusion::kAyNoise) + ay_excess_noise_;
+}
+
+// 2. Low speed: slip angles and β = vy/vx are meaningless; vx follows the speed, the rest and M hold.
+Estimate FusionEkf::hold_at_low_speed(const Measurement& m) {
+  prior_state_(fusion::kVx) = std::max(m.speed_mps, 0.0);
+  posterior_state_ = prior_state_;
+  posterior_covariance_ = prior_covariance_;
+  excited_ = kMovingStates;
+  Estimate out;
+  out.vx_mps = prior_state_(fusion::kVx);
+  out.vy_mps = prior_state_(fusion::kVy);
+  out.beta_rad = 0.0;
+  out.gates.set(GateReason::kLowSpeed);
+  fill_states(out);
+  last_ = out;
+  return out;
+}
+
+// 3. Speed update: y1 = vx,t, H1 = e_vx, R1 = σv² (paper eqs 15-17, 22-24). It moves every state through
+// its correlation with vx (the kinematics tie vx to vy through r, vy to the slow states through the tire
+// update).
+ScalarUpdate FusionEkf::update_speed(const Measurement& m, State& x, Covariance& p) const {
+  const State p_h_speed = p.col(fusion::kVx);  // P H1ᵀ with H1 = e_vx
+  return scalar_update(x, p, p_h_speed, p_h_speed(fusion::kVx), m.speed_mps - x(fusion::kVx),
+                       fusion_.speed_noise_mps * fusion_.speed_noise_mps, kAllStates);
+}
+
+// 4. Tire-model pseudo-measurement: y2 = ay,m, h(x), H2 from fusion_model.hpp; the slow states that the
+// data cannot see this step are held (fusion_ekf.hpp, "Adapted quantities"), then µ and k are projected
+// onto their physical ranges.
+FusionEkf::TireUpdate FusionEkf::update_tire(const Measurement& m, State& x, Covariance& p) {
+  TireUpdate out;
+  const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
+  // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
+  const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
+  out.innovation = m.ay_mps2 - lateral.ay_mps2;  // ν2
+  double variance = nominal_variance;
+  const State p_h_tire = p * lateral.jacobian.transpose();  // P H2ᵀ
+  const double h_p_h_tire = lateral.jacobian.dot(p_h_tire);
+  const double nominal_s = h_p_h_tire + nominal_variance;
+  const bool nominal_s_valid = nominal_s > 0.0 && std::isfinite(nominal_s);
+  const double normalised_innovation_squared = nominal_s_valid ? square(out.innovation) / nominal_s : 0.0;
+  if (fusion_.consistency_monitor && nominal_s_valid) {
+    out.diverged = monitor_.add(normalised_innovation_squared);
+  }
+  if (fusion_.adaptive_tire_noise) {
+    // Covariance matching (Mehra 1972): λ the averaged ν²/S, R inflated beyond λ_th.
+    const double weight = std::min(1.0, settings_.period_s / fusion_.innovation_window_s);
+    if (nominal_s_valid) innovation_ratio_ += weight * (normalised_innovation_squared - innovation_ratio_);
+    variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
+  }
+  // µ̂'s floor: the tires delivered the measured acceleration, so their peak is at least that (Rajamani
+  // 2012, §14), and a moment later still is: the peak of |a_m|/g, decaying to min_friction with τ_floor
+  // (a first-order lag, x ← x − (T/τ)(x − x∞)).
+  const double utilised = utilised_friction(m);
+  if (fusion_.friction_floor_memory_s > 0.0) {
+    friction_floor_ -= std::min(1.0, settings_.period_s / fusion_.friction_floor_memory_s) *
+                       (friction_floor_ - fusion_.min_friction);
+    friction_floor_ = std::max(friction_floor_, utilised);
+  } else {
+    friction_floor_ = utilised;
+  }
+  excited_ = excitation(lateral, x);
+  const ScalarUpdate update = scalar_update(x, p, p_h_tire, h_p_h_tire, out.innovation, variance, excited_);
+  out.valid = update.valid;
+  out.innovation_variance = update.innovation_variance;
+  out.gain = update.gain;
+  // Projection onto the physical ranges (the constrained estimate; Simon 2006, §7.5).
+  x(fusion::kFriction) = std::clamp(x(fusion::kFriction),
+                                    std::clamp(friction_floor_, fusion_.min_friction, fusion_.max_friction),
+                                    fusion_.max_friction);
+  x(fusion::kCorneringScale) =
+      std::clamp(x(fusion::kCorneringScale), fusion_.min_cornering_scale, fusion_.max_cornering_scale);
+  return out;
+}
+
+// Which states the tire update may move (fusion_ekf.hpp, "Adapted quantities"). vx, vy always; each
+// slow state only under its excitation, and never one switched off (its P0 and walk are 0 anyway).
+fusion::StateMask FusionEkf::excitation(const fusion::LateralPrediction& lateral, const State& x) const {
+  fusion::StateMask learns = kAllStates;
+  learns[fusion::kAyBias] = fusion_.adapt_ay_bias;
+  learns[fusion::kAyScale] = fusion_.adapt_ay_scale;
+  learns[fusion::kFriction] = fusion_.adapt_friction;
+  learns[fusion::kCorneringScale] = fusion_.adapt_cornering_scale;
+  if (!fusion_.excitation_gates) return learns;
+  // The tire force the model predicts, (h − b)/(1 + s): the regressor of k and s (∂h/∂s is it, ∂h/∂k
+  // is it in the linear range). Computed from the measured δ and r, so on a straight it is their noise
+  // alone, uncorrelated with ay,m, and regressing ay,m on it pulls k towards 0 (errors-in-variables
+  // attenuation, var(g)/(var(g) + var(n)); Söderström, "Errors-in-variables methods in system
+  // identification", Automatica 43(6), 2007).
+  const double tire_mps2 = std::abs((lateral.ay_mps2 - x(fusion::kAyBias)) / (1.0 + x(fusion::kAyScale)));
+  const bool cornering = tire_mps2 >= fusion_.cornering_excitation_mps2;
+  // k and s in cornering; b on the straight, where h ≈ b and nothing else explains ay,m; in a corner the
+  // three are one direction of the data (b against s against k in steady cornering), so b holds there.
+  // s is k's twin in the linear range and µ's at the limit: it learns only between (ρ < ρ_µ).
+  learns[fusion::kCorneringScale] = learns[fusion::kCorneringScale] && cornering;
+  learns[fusion::kAyScale] =
+      learns[fusion::kAyScale] && cornering && lateral.utilisation < fusion_.friction_excitation_utilisation;
+  learns[fusion::kAyBias] = learns[fusion::kAyBias] && !cornering;
+  // µ only near the limit, where ∂h/∂µ ≠ 0.
+  learns[fusion::kFriction] =
+      learns[fusion::kFriction] && lateral.utilisation >= fusion_.friction_excitation_utilisation;
+  // g_y enters the kinematics only; on a straight it is b's twin, so it learns where b does not.
+  learns[fusion::kRoadGravity] = cornering;
+  return learns;
+}
+
+// 4b. The windowed NIS left its χ² bound or P is unhealthy: the filter has diverged. vy, the fast state
+// that went wrong, restarts at the dynamic solution from this measurement; the slow parameters
+// (b, s, µ, k, g_y) keep what they learned, their covariance back to the prior's so that they
+// re-learn quickly; the window refills before the next test. (Restarting them at the prior too, the
+// first design, gave 31 instead of 33 of 40 lowest in configs/beyond.json at the time. On the
+// simulator's banked DLC told a wrong stiffness the restart brings the error back to that of a run told
+// the right one: tests/fusion/consistency_recovery_test.cpp. Where no state can resolve the conflict it
+// fires once per window and does not help: fusion_ekf_test.cpp.)
+void FusionEkf::restart(const Measurement& m, State& x, Covariance& p) {
+  x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, x(fusion::kVx));
+  p = initial_covariance_;
+  p(fusion::kVx, fusion::kVx) = fusion_.speed_noise_mps * fusion_.speed_noise_mps;
+  monitor_.clear();
+  innovation_ratio_ = 1.0;
+}
+
+// 6. Prediction to k+1 with the inputs of step k.
+void FusionEkf::predict(const Measurement& m, const TireUpdate& tire, bool tire_applied) {
+  const State& x = posterior_state_;
   const Covariance f = model_.transition_jacobian(x, m, settings_.period_s);  // F
   const fusion::NoiseInput g = model_.noise_input(x, settings_.period_s);     // Γ1
   prior_state_ = model_.predict(x, m, settings_.period_s);
-  prior_covariance_ = propagate_covariance(f, p);
+  prior_covariance_ = propagate_covariance(f, posterior_covariance_);
   // Γ1 Q Γ1ᵀ: Γ1 is nonzero in the vx, vy rows only (fusion_model.cpp), Q diagonal.
   const Eigen::Matrix<double, kMoving, fusion::kInputNoiseSize> g_moving = g.topRows<kMoving>();
   prior_covariance_.topLeftCorner<kMoving, kMoving>() +=
       g_moving * input_noise_.asDiagonal() * g_moving.transpose();
-  if (tire_valid) {
+  if (tire_applied) {
     // n_ay is in both w_k and v_tire,k: C = E[Γ1 w v_tire] = Γ1(:, n_ay) σa². Conditioning x_{k+1} on
     // ν2 with that cross-covariance adds C S2⁻¹ ν2 to the mean and −(F K2 Cᵀ + C K2ᵀ Fᵀ + C S2⁻¹ Cᵀ) to M.
     // C is nonzero in the vx, vy rows only (those of Γ1), so the three terms touch those rows/columns.
     const Eigen::Matrix<double, kMoving, 1> c =
         g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise);
     const fusion::State fk = f * tire.gain;
-    prior_state_.head<kMoving>() += c * (tire_innovation / tire.innovation_variance);
+    prior_state_.head<kMoving>() += c * (tire.innovation / tire.innovation_variance);
     prior_covariance_.leftCols<kMoving>() -= fk * c.transpose();
     prior_covariance_.topRows<kMoving>() -= c * fk.transpose();
     prior_covariance_.topLeftCorner<kMoving, kMoving>() -= c * c.transpose() / tire.innovation_variance;
   }
-  prior_covariance_(fusion::kAyBias, fusion::kAyBias) +=
-      fusion_.bias_random_walk_mps2_sqrt_s * fusion_.bias_random_walk_mps2_sqrt_s * settings_.period_s;
-  prior_covariance_(fusion::kAyScale, fusion::kAyScale) +=
-      fusion_.scale_random_walk_sqrt_s * fusion_.scale_random_walk_sqrt_s * settings_.period_s;
-  prior_covariance_(fusion::kFriction, fusion::kFriction) +=
-      fusion_.friction_random_walk_sqrt_s * fusion_.friction_random_walk_sqrt_s * settings_.period_s;
-  prior_covariance_(fusion::kCorneringScale, fusion::kCorneringScale) +=
-      fusion_.cornering_scale_random_walk_sqrt_s * fusion_.cornering_scale_random_walk_sqrt_s *
-      settings_.period_s;
-  prior_covariance_(fusion::kRoadGravity, fusion::kRoadGravity) +=
-      fusion_.road_gravity_random_walk_mps2_sqrt_s * fusion_.road_gravity_random_walk_mps2_sqrt_s *
-      settings_.period_s;
+  // The slow states' random walks, only while they are excited: outside it they hold, and so does
+  // their variance (a walk there would only let them wander; fusion_ekf.hpp).
+  const double t = settings_.period_s;
+  const auto walk = [&](int i, double sigma_sqrt_s) {
+    if (excited_[i]) prior_covariance_(i, i) += sigma_sqrt_s * sigma_sqrt_s * t;
+  };
+  walk(fusion::kAyBias, fusion_.bias_random_walk_mps2_sqrt_s);
+  walk(fusion::kAyScale, fusion_.scale_random_walk_sqrt_s);
+  walk(fusion::kFriction, fusion_.friction_random_walk_sqrt_s);
+  walk(fusion::kCorneringScale, fusion_.cornering_scale_random_walk_sqrt_s);
+  walk(fusion::kRoadGravity, fusion_.road_gravity_random_walk_mps2_sqrt_s);
   prior_covariance_ = 0.5 * (prior_covariance_ + prior_covariance_.transpose()).eval();
-
-  last_ = out;
-  return out;
 }
 
 std::span<const InternalState> fusion_internal_states() { return kFusionStates; }

@@ -19,6 +19,21 @@ namespace sideslip::test {
 
 inline VehicleParams big_suv() { return sideslip::testing::big_suv_params(); }
 
+// The filter of the equations with every state adapted at every step: excitation gates off, the ay
+// scale s on, the in-plane gravity g_y off and b's random walk 0.01/√s (the defaults before issue 22;
+// fusion_ekf.hpp "Adapted quantities"). The tests of the EKF's algebra and consistency use it on data
+// from its own model, where every state is excited by design.
+inline FusionSettings every_state_adapted() {
+  FusionSettings fs;
+  fs.excitation_gates = false;
+  fs.adapt_ay_scale = true;
+  fs.adapt_friction = true;
+  fs.initial_road_gravity_std_mps2 = 0.0;
+  fs.road_gravity_random_walk_mps2_sqrt_s = 0.0;
+  fs.bias_random_walk_mps2_sqrt_s = 0.01;
+  return fs;
+}
+
 // The steady-state road-wheel angle of the linear bicycle model for yaw rate r at speed vx:
 // δ = r (L + K vx²)/vx, K = (m/L)(b/Cf − a/Cr) (understeer gradient, e.g. Rajamani 2012, §3.4).
 inline double steady_steer_rad(const VehicleParams& v, double yaw_rate_rad_s, double vx_mps) {

@@ -173,24 +173,25 @@ TEST(GeneralizationInvariants, BetaHatStaysNearZeroAfterTwoSecondsOfStraightRunn
   });
 }
 
-// DISABLED: fusion fails it as of main eec9f1f (for the `fusion` engineer, issue 22 item 3, to enable).
-// Measured, max − min over the first 20 s of the 500 m straight at 80 km/h, seeds 0 / 1 / 2, from the
-// filter's start (the states start at their priors k 1, µ 0.85, b 0, s 0; the truth has no offset):
-//   k̂:  big_suv 0.219 / 0.288 / 0.152, light_sports_car 0.063 / 0.093 / 0.000, mpv_van 0.254 / 0.308 /
-//        0.191, front_heavy_sedan 0.437 / 0.487 / 0.403 (tolerance 0.05)
-//   b̂:  0.105-0.262 m/s² on every vehicle and seed (tolerance 0.05)
-//   µ̂:  0.048-0.067 (tolerance 0.05; 10 of 12 runs fail), ŝ: 0.011-0.014 (tolerance 0.01; all fail).
-TEST(GeneralizationInvariants, DISABLED_AdaptedStatesHoldOverTwentySecondsOfStraightRoad) {
+// Over straight_s of straight road the adapted states hold: k̂, µ̂, ŝ (not excited there: consider states,
+// fusion_ekf.hpp) and b̂ (excited there: it learns the offset, then holds it). The window starts settle_s
+// after the straight began, the same settling time as the |β̂| invariant: b̂ starts at its prior 0 with
+// σ 0.5 m/s² and its first second is that prior's convergence (on this straight b̂ moves 0.10-0.26 m/s²
+// in the first 2 s, then stays within ±0.03 m/s² of 0 on every vehicle and seed), not drift.
+// Measured on this branch (max − min over 2-22 s of the 500 m straight at 80 km/h, seeds 0 / 1 / 2): see
+// the test's printout; as of main 2bb0ce5 (window from the start) k̂ moved 0.15-0.49, b̂ 0.10-0.26 m/s².
+TEST(GeneralizationInvariants, AdaptedStatesHoldOverTwentySecondsOfStraightRoad) {
   const Limits& l = limits();
   for_each_run(
       {kLongStraight}, [&](const char* vehicle, const Case&, std::size_t seed, const FusionRun& run) {
         const std::vector<double> ages = straight_ages(run);
-        // The first stretch of straight running of straight_s, from its first step.
-        std::size_t end = 0;
-        while (end < ages.size() && ages[end] < l.straight_s) ++end;
-        ASSERT_LT(end, ages.size()) << vehicle << ": no " << l.straight_s << " s of straight running";
-        std::size_t begin = end;
-        while (begin > 0 && ages[begin - 1] >= 0.0) --begin;
+        // straight_s of straight running from settle_s after its start.
+        std::size_t begin = 0;
+        while (begin < ages.size() && ages[begin] < l.settle_s) ++begin;
+        std::size_t end = begin;
+        while (end < ages.size() && ages[end] >= 0.0 && ages[end] < l.settle_s + l.straight_s) ++end;
+        ASSERT_TRUE(end < ages.size() && ages[end] >= l.settle_s + l.straight_s)
+            << vehicle << ": no " << l.settle_s + l.straight_s << " s of straight running";
         for (const auto& [index, tolerance] : l.max_change) {
           double lo = run.steps[begin].state(index), hi = lo;
           for (std::size_t k = begin; k <= end; ++k) {

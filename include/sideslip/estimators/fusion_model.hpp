@@ -37,6 +37,8 @@
 // µ and k are kept inside their ranges by the filter (a projection after each update).
 #include <Eigen/Core>
 
+#include <array>
+
 #include "sideslip/signals.hpp"
 #include "sideslip/vehicle.hpp"
 
@@ -62,6 +64,8 @@ using State = Eigen::Matrix<double, kStateSize, 1>;
 using Covariance = Eigen::Matrix<double, kStateSize, kStateSize>;
 using NoiseInput = Eigen::Matrix<double, kStateSize, kInputNoiseSize>;
 using MeasurementRow = Eigen::Matrix<double, 1, kStateSize>;
+// One flag per state (by the indices above): which states a measurement update may move.
+using StateMask = std::array<bool, kStateSize>;
 
 // h(x), its Jacobian H and the largest axle utilisation ρ = |Fy|/F_max, for one measurement.
 struct LateralPrediction {

@@ -48,10 +48,10 @@ struct FusionSettings {
   // Cornering-stiffness scale k (C_eff = k C of the vehicle file): prior N(1, σk0²), constant per run by
   // default, kept in [min, max]. σk0 = 0.15 chosen over 0.3 on configs/mismatch.json and beyond.json
   // (0.3: 41 of 55 mismatch cases at or below the best paper estimator against 48, and the low-µ slalom
-  // 0.068 deg against 0.056); a random walk of 0.01/√s changed nothing measurable. k learns only where
-  // |∂h/∂k| ≥ tire_model_noise_mps2 (fusion_ekf.hpp, step 4; no setting of its own): ungated, the steering
-  // and yaw-rate noise on straights pulled k̂ to 0.7-0.8 before the first steer (configs/mismatch.json,
-  // µ = 1.0 cases, truth k = 1.18).
+  // 0.068 deg against 0.056); a random walk of 0.01/√s changed nothing measurable. k learns only in cornering,
+  // where the model's tire force ≥ cornering_excitation_mps2 (fusion_ekf.hpp, "Adapted quantities"):
+  // ungated, the steering and yaw-rate noise on straights pulled k̂ to 0.7-0.8 before the first steer
+  // (configs/mismatch.json, µ = 1.0 cases, truth k = 1.18).
   double initial_cornering_scale_std = 0.15;
   double cornering_scale_random_walk_sqrt_s = 0.0;  // σ of k̇ noise, per √s (0: a constant per run)
   double min_cornering_scale = 0.4;
@@ -66,14 +66,19 @@ struct FusionSettings {
   // tire-model error, and the innovation of a wrong stiffness, ∝ ay, is slow in a slalom: at 0.02 b
   // followed ay's sign (±0.03 m/s²) and took from k the error k should have learned. The cost: an offset
   // that drifts at 0.02/√s gives 0.001-0.004° more than 0.02 would (paper scenarios, README).
-  double bias_random_walk_mps2_sqrt_s = 0.01;
+  // Issue 22: 0.005, chosen on the generalization suite's tuning half (≤ 1.25× best paper on 25 of 28
+  // against 24, worst 2.67× against 2.72×) with the REVS calibration part unchanged (0.272 / 1.304°);
+  // b̂ learns on every straight (fusion_ekf.hpp), and at 0.01 its noise-driven wander over 20 s of
+  // straight road reached the invariant's 0.05 m/s².
+  double bias_random_walk_mps2_sqrt_s = 0.005;
   double initial_scale_std = 0.02;          // P0 of s (tuned; the Big SUV's g k_φ ≈ 0.08 is still found)
   double scale_random_walk_sqrt_s = 0.002;  // σ of ṡ noise, per √s (tuned)
   // In-plane gravity g_y (road bank g sin θ): a force the tires balance, so the accelerometer does not
-  // sense it and it enters the kinematics only. Off by default (both 0: g_y stays exactly 0). On a
-  // straight it cannot be told from the offset b, so switching it on trades level-road accuracy for
-  // banked-road accuracy (README "Beyond the paper": 0.1 and 0.02 measured there).
-  double initial_road_gravity_std_mps2 = 0.0;         // P0 of g_y
+  // sense it and it enters the kinematics only. On a straight it cannot be told from the offset b, so it
+  // learns only in cornering, where b holds (fusion_ekf.hpp); a constant per run (no walk). Both σ 0:
+  // g_y stays exactly 0. Chosen on the generalization suite's tuning half and the REVS calibration part
+  // (configs/generalization/README.md).
+  double initial_road_gravity_std_mps2 = 0.1;         // P0 of g_y (~0.6° of bank)
   double road_gravity_random_walk_mps2_sqrt_s = 0.0;  // σ of ġ_y noise, per √s
 
   // Consistency monitor (consistency_monitor.hpp): Σ ν2²/S2,nom of the tire pseudo-measurement over
@@ -82,6 +87,30 @@ struct FusionSettings {
   bool consistency_monitor = true;
   double consistency_window_s = 2.0;        // N = window / T steps (tuned)
   double consistency_probability = 0.9999;  // p of the bound: a false alarm per ~10⁴ windows if consistent
+
+  // What is adapted, and when (issue 22; fusion_ekf.hpp "Adapted quantities"). Each switch turns one
+  // mechanism off alone, for the ablation table (tests/golden/generalization_ablation.md): a state switched
+  // off keeps its prior value exactly (P0 = 0, no random walk); g_y is switched by its two σ above. Which
+  // data set chose each default: configs/generalization/README.md "Defaults and the data that chose them".
+  bool adapt_ay_bias = true;          // b
+  bool adapt_ay_scale = false;        // s (off: the tuning half's step steers, README of the suite)
+  bool adapt_friction = true;         // µ
+  bool adapt_cornering_scale = true;  // k
+  bool consistency_resets = true;     // act on the monitor's alarm (restart); false: the alarm is only counted
+  // Excitation gates (Schmidt–Kalman consider states): a slow state takes no gain from the tire update
+  // and no random walk while the data cannot see it (fusion_ekf.hpp). false: every slow state learns at
+  // every step (apart from k's own regressor gate, which this switch also removes).
+  bool excitation_gates = true;
+  // |tire-model lateral acceleration| (m/s²) above which the cornering states k and s are excited and
+  // below which the bias b is (straight running: h ≈ b). ~3× what the paper's steering and yaw-rate
+  // noise (0.1°, 0.2°/s) give through the tire law (≲ 0.15 m/s² on the shipped vehicles).
+  double cornering_excitation_mps2 = 1.0;
+  // ρ, the largest axle utilisation |Fy|/(µ Fz) at the estimate, above which µ is excited: below it
+  // ∂h/∂µ is near 0 and µ holds.
+  double friction_excitation_utilisation = 0.5;
+  // The floor of µ̂ remembers the largest |a_m|/g it has seen, decaying to min_friction with this τ (s):
+  // the tires that delivered 0.8 g a second ago still can. 0: the instantaneous |a_m|/g.
+  double friction_floor_memory_s = 10.0;
 
   double initial_vx_std_mps = 0.1;  // P0 as the paper's EKF [A]
   double initial_vy_std_mps = 0.1;
