@@ -43,7 +43,10 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
                  "cornering_scale_random_walk_sqrt_s": 0.01, "min_cornering_scale": 0.5,
                  "max_cornering_scale": 1.8, "consistency_monitor": false, "consistency_window_s": 1.5,
                  "consistency_probability": 0.999, "measured_input_noise": false, "input_noise_window_s": 3,
-                 "input_noise_threshold": 3}},
+                 "input_noise_threshold": 3, "adapt_ay_bias": false, "adapt_ay_scale": true,
+                 "adapt_friction": false, "adapt_cornering_scale": false, "consistency_resets": false,
+                 "excitation_gates": false, "cornering_excitation_mps2": 2, "friction_excitation_utilisation": 0.6,
+                 "friction_floor_memory_s": 5}},
     "calibration": {"mode": "window", "start_s": 0.5, "end_s": 2.5, "max_yaw_rate_deg_s": 2,
                     "max_steer_deg": 1, "max_speed_rate_mps2": 0.5, "min_duration_s": 2}
   })");
@@ -66,6 +69,15 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
   EXPECT_EQ(c.estimators.fusion.min_cornering_scale, 0.5);
   EXPECT_EQ(c.estimators.fusion.max_cornering_scale, 1.8);
   EXPECT_FALSE(c.estimators.fusion.consistency_monitor);
+  EXPECT_FALSE(c.estimators.fusion.adapt_ay_bias);
+  EXPECT_TRUE(c.estimators.fusion.adapt_ay_scale);
+  EXPECT_FALSE(c.estimators.fusion.adapt_friction);
+  EXPECT_FALSE(c.estimators.fusion.adapt_cornering_scale);
+  EXPECT_FALSE(c.estimators.fusion.consistency_resets);
+  EXPECT_FALSE(c.estimators.fusion.excitation_gates);
+  EXPECT_EQ(c.estimators.fusion.cornering_excitation_mps2, 2.0);
+  EXPECT_EQ(c.estimators.fusion.friction_excitation_utilisation, 0.6);
+  EXPECT_EQ(c.estimators.fusion.friction_floor_memory_s, 5.0);
   EXPECT_EQ(c.estimators.fusion.consistency_window_s, 1.5);
   EXPECT_EQ(c.estimators.fusion.consistency_probability, 0.999);
   EXPECT_FALSE(c.estimators.fusion.measured_input_noise);

@@ -627,9 +627,8 @@ TEST(FusionEkf, ConsistencyMonitorDetectsAWrongVehicleAndAnUnmodelledBankAndStay
 TEST(FusionEkf, CorneringScaleIsLearnedFromCorneringNotFromSteeringNoiseOnAStraight) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;
-  // g_y off: it isolates k's gate. (With g_y on, the default, k̂ reaches 1.138 here in 20 s of one steady
-  // corner: g_y takes part of the kinematic residual while vy settles.)
-  fs.initial_road_gravity_std_mps2 = 0.0;
+  // g_y off (the default) isolates k's gate: with g_y on (σ 0.1 m/s²) k̂ reaches only 1.138 here in 20 s
+  // of one steady corner, g_y taking part of the kinematic residual while vy settles.
   auto run = [&](double yaw_rate_rad_s) {
     test::GeneratorOptions o;
     o.duration_s = 20.0;

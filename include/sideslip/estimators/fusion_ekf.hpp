@@ -55,8 +55,9 @@
 //   b (ay bias): excited when a_t < a_c (straight running: h ≈ b, nothing else explains ay,m); in a
 //      corner b, s and k are one direction of the data, so b holds there. Outside: holds. Bounds: none
 //      needed (it is observed directly on every straight).
-//   g_y (in-plane gravity, a bank): excited when a_t ≥ a_c, where b holds (on a straight it is b's twin).
-//      A constant per run (no walk, prior σ 0.1 m/s²). Outside: holds. Bounds: none (prior σ 0.1 m/s²).
+//   g_y (in-plane gravity, a bank): off by default (both its σ 0); on, excited when a_t ≥ a_c, where b
+//      holds (on a straight it is b's twin). Outside: holds, which is why it is off: a g_y held from a
+//      corner leaves a β̂ offset on the straight after it (fusion_settings.hpp). Bounds: none.
 //   µ (friction): excited when ρ ≥ ρ_µ = friction_excitation_utilisation (0.5), where ∂h/∂µ ≠ 0.
 //      Outside: holds. Bounds [µ_floor, max_friction]: µ_floor is the peak of |a_m|/g (the tires
 //      delivered it, so their peak is at least that; Rajamani 2012, §14) relaxing to min_friction with

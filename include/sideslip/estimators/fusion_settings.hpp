@@ -75,10 +75,12 @@ struct FusionSettings {
   double scale_random_walk_sqrt_s = 0.002;  // σ of ṡ noise, per √s (tuned)
   // In-plane gravity g_y (road bank g sin θ): a force the tires balance, so the accelerometer does not
   // sense it and it enters the kinematics only. On a straight it cannot be told from the offset b, so it
-  // learns only in cornering, where b holds (fusion_ekf.hpp); a constant per run (no walk). Both σ 0:
-  // g_y stays exactly 0. Chosen on the generalization suite's tuning half and the REVS calibration part
-  // (configs/generalization/README.md).
-  double initial_road_gravity_std_mps2 = 0.1;         // P0 of g_y (~0.6° of bank)
+  // learns only in cornering, where b holds (fusion_ekf.hpp). Off by default (both σ 0: g_y stays
+  // exactly 0): held outside its excitation, a g_y learned in a corner from a kinematic residual forces
+  // b̂ = g_y and h(v̂y) = −g_y on the straight after it, a β̂ offset that never decays
+  // (tests/estimators/fault_scenarios_test.cpp: 0.33° after 60 s of straight road with P0 σ 0.1).
+  // On (σ 0.1, no walk) it was the tuning rule's choice (configs/generalization/README.md).
+  double initial_road_gravity_std_mps2 = 0.0;         // P0 of g_y
   double road_gravity_random_walk_mps2_sqrt_s = 0.0;  // σ of ġ_y noise, per √s
 
   // Consistency monitor (consistency_monitor.hpp): Σ ν2²/S2,nom of the tire pseudo-measurement over
