@@ -93,7 +93,7 @@ std::string looked_in() {
     text += i + 1 == dirs.size() ? " and " : ", ";
     text += fmt::format("{} ({})", dirs[i].origin, dirs[i].path);
   }
-  // The one way to point an installed or copied binary at its data (README "Install").
+  // The one way to point an installed or copied binary at its data (docs/paths.md#where-a-relative-path-is-looked-up).
   if (std::getenv("SIDESLIP_DATA_DIR") == nullptr || *std::getenv("SIDESLIP_DATA_DIR") == '\0')
     text += "; SIDESLIP_DATA_DIR=DIR adds the directory holding the shipped configs/ and data/";
   return text;

@@ -43,8 +43,8 @@ TEST_F(Paths, AFileOfTheWorkingDirectoryShadowsTheShippedOneAndTheLogLineSaysSo)
   fs::copy_file(kVehicleFile, dir_ / "configs/vehicles/big_suv.json");
   const Outcome o = sideslip("run '" + kBicycle + "'", dir_);
   ASSERT_EQ(o.code, 0) << o.err;
-  EXPECT_EQ(first_line(o.err), "sideslip: vehicle " + (dir_ / "configs/vehicles/big_suv.json").string() +
-                                   " (the default), no config (built-in defaults)");
+  // Read relative to the current directory, so shown as such (formats/data_files.hpp, shown_path).
+  EXPECT_EQ(first_line(o.err), "sideslip: vehicle configs/vehicles/big_suv.json (the default), no config (built-in defaults)");
 }
 
 TEST_F(Paths, AConfigsRelativePathsAreLookedUpBesideItFirst) {

@@ -204,12 +204,19 @@ TEST_F(Installed, AFileInTheWorkingDirectoryWinsOverTheInstalledOne) {
 }
 
 TEST_F(Installed, TheLogLineNamesTheShadowingFile) {
+  // Unshadowed: the installed file, by its absolute path.
+  const Shell shipped = installed("run data/maneuvers/dlc_high_mu.csv");
+  ASSERT_EQ(shipped.code, 0) << shipped.err;
+  EXPECT_EQ(shipped.err.substr(0, shipped.err.find('\n')),
+            "sideslip: vehicle " + (*prefix_ / "share/sideslip/configs/vehicles/big_suv.json").lexically_normal().string() +
+                " (the default), no config (built-in defaults)");
+  // Shadowed by the working directory's copy: that one, relative to the working directory.
   fs::create_directories(work_ / "configs" / "vehicles");
   fs::copy_file(*prefix_ / "share/sideslip/configs/vehicles/big_suv.json", work_ / "configs/vehicles/big_suv.json");
   const Shell s = installed("run data/maneuvers/dlc_high_mu.csv");
   ASSERT_EQ(s.code, 0) << s.err;
-  EXPECT_EQ(s.err.substr(0, s.err.find('\n')), "sideslip: vehicle " + (work_ / "configs/vehicles/big_suv.json").string() +
-                                                   " (the default), no config (built-in defaults)");
+  EXPECT_EQ(s.err.substr(0, s.err.find('\n')),
+            "sideslip: vehicle configs/vehicles/big_suv.json (the default), no config (built-in defaults)");
 }
 
 TEST(DebianPackage, HoldsTheInstallUnderUsr) {
