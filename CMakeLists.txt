@@ -12,7 +12,8 @@ endif()
 option(SIDESLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SIDESLIP_BUILD_TESTS "Build the test suite" ON)
 option(SIDESLIP_BUILD_BENCH "Build the Google Benchmark suite" ON)
-option(SIDESLIP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; ASan + UBSan)" OFF)
+option(SIDESLIP_UNITY_TESTS "Compile each test folder as one translation unit (OFF: one per file)" ON)
+option(SIDESLIP_FUZZ "Build with clang, ASan + UBSan and fuzzer coverage: the sanitizer suite and the libFuzzer targets" OFF)
 
 # Everything comes from the system (Debian packages): nothing is downloaded.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -30,9 +31,14 @@ if(SIDESLIP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SIDESLIP_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
   endif()
-  # Coverage instrumentation everywhere; the fuzzer driver is linked only into the targets.
+  # One tree for the sanitizer suite and the fuzz targets (scripts/test, scripts/fuzz), so the core
+  # compiles once for both. Coverage instrumentation everywhere (in the tests the sanitizer runtime
+  # provides the coverage callbacks); the fuzzer driver is linked only into the fuzz targets. -O1 and
+  # line tables only, as the sanitizers' and libFuzzer's documentation recommend: symbolized reports at
+  # a fraction of -O3 -g's compile time.
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -95,7 +101,7 @@ if(SIDESLIP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(SIDESLIP_BUILD_BENCH)
+if(SIDESLIP_BUILD_BENCH AND NOT SIDESLIP_FUZZ)  # timings of sanitized code would mean nothing
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_subdirectory(tests/bench)

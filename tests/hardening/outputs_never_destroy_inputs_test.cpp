@@ -176,8 +176,8 @@ TEST(OutputsNeverDestroyInputs, StandardOutputOntoAnInputIsRefusedByEveryCommand
   for (const auto& [args, input] : commands) {
     const std::string before = slurp(input);
     // simulate's maneuver file is a shipped one: found through the data directory from any cwd.
-    const std::string command = "SIDESLIP_DATA_DIR='" SIDESLIP_SOURCE_DIR "' '" + kExe + "' " + args + " >>'" +
-                                input + "' 2>'" + (d / "err").string() + "'";
+    const std::string command = "SIDESLIP_DATA_DIR='" + std::string(SIDESLIP_SOURCE_DIR) + "' '" + kExe + "' " + args +
+                                " >>'" + input + "' 2>'" + (d / "err").string() + "'";
     const int status = std::system(command.c_str());
     ASSERT_TRUE(WIFEXITED(status)) << args;
     EXPECT_EQ(WEXITSTATUS(status), 2) << args << "\n" << slurp(d / "err");
