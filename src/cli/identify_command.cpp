@@ -1,6 +1,6 @@
 // `sideslip identify FILE -o OUT.json`: fits the axle cornering stiffnesses to a log with a reference
-// (eval/stiffness_identification.hpp) and writes the vehicle file with them (README section
-// "`sideslip identify`"). Everything is checked and fitted before the one atomic write.
+// (eval/stiffness_identification.hpp) and writes the vehicle file with them (docs/cli.md#sideslip-identify,
+// docs/identification.md). Everything is checked and fitted before the one atomic write.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "member_flag.hpp"
+#include "window_source.hpp"
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
@@ -23,6 +24,7 @@
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/reports/identification_report.hpp"
 #include "sideslip/truth/truth_source.hpp"
+#include "used_files.hpp"
 
 namespace sideslip::cli {
 namespace {
@@ -48,11 +50,16 @@ void identify(const IdentifyOptions& o) {
         "sideslip (vy or beta) in the log",
         o.config.value_or("config")));
   }
-  const std::string vehicle_path = require_input_file(config.vehicle_path, "vehicle file");
+  const bool default_vehicle = !o.vehicle && config.vehicle_path == RunConfig{}.vehicle_path;
+  const std::optional<std::string> config_file =
+      o.config ? std::optional<std::string>(locate_input_file(*o.config)) : std::nullopt;
+  const std::string vehicle_path = require_input_file(config.vehicle_path, "vehicle file",
+                                                      vehicle_note(o.vehicle.has_value(), config.vehicle_path, config_file));
   // Every file the command reads: the vehicle file it writes may never be one of them.
-  std::vector<std::string> inputs = {o.file, vehicle_path};
-  if (o.config) inputs.push_back(*o.config);
+  std::vector<std::string> inputs = {locate_input_file(o.file), vehicle_path};
+  if (config_file) inputs.push_back(*config_file);
   check_output_targets(std::vector<std::string>{o.out}, inputs);
+  print_log(used_files_line("identify", vehicle_path, default_vehicle, config_file));
   const nlohmann::json vehicle_json = parse_json_file(vehicle_path);
   const VehicleParams vehicle = vehicle_from_json(vehicle_json, vehicle_path).params;
 
@@ -64,8 +71,9 @@ void identify(const IdentifyOptions& o) {
   // The run config's input limits (input.max_log_mib, input.time_gaps) hold here as in `sideslip run`.
   const LogTruth log = read_log(log_file_spec(o.file, config), vehicle);
   for (const TimeGap& gap : log.accepted_gaps) print_log(accepted_gap_warning(o.file, gap));
+  for (const std::string& line : log.consistency_warnings) print_log(line);
   const UniformTruth truth =
-      uniform_truth(log.trace, window, o.from_s || o.to_s ? "--from/--to" : "key 'window'");
+      uniform_truth(log.trace, window, window_source(window, o.from_s.has_value(), o.to_s.has_value()));
   const Trace& uniform = truth.trace;
   const double step_s = truth.step_s;
   const StiffnessIdentification id = identify_cornering_stiffnesses(uniform, step_s, vehicle, o.settings);
@@ -94,11 +102,12 @@ void add_identify_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "identify", "Fit the axle cornering stiffnesses to a log with a reference and write the vehicle file");
   cmd->add_option("file", options->file,
-                  "Log with a reference sideslip (maneuver CSV, or any log via a column map)")
+                  "Log with a reference sideslip (maneuver CSV, or any log via a column map); - reads "
+                  "standard input")
       ->required();
   cmd->add_option("--config", options->config, "Run config JSON (its column map and vehicle are used)");
   cmd->add_option("--vehicle", options->vehicle, "Vehicle JSON to start from (default: the config's)");
-  cmd->add_option("-o,--output", options->out, "Vehicle JSON to write, with the fitted stiffnesses")
+  cmd->add_option("-o,--output", options->out, "Vehicle JSON to write, with the fitted stiffnesses (missing directories are created)")
       ->required();
   cmd->add_option("--format", options->format, "Report: table (stderr, default) or json (stdout)")
       ->check(one_of("--format", {"table", "json"}));

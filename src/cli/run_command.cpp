@@ -1,5 +1,5 @@
 // `sideslip run FILE.csv`: one maneuver file through the run pipeline (eval/run_pipeline.hpp), then the
-// error table (README section "`sideslip run`").
+// error table (docs/cli.md#sideslip-run).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -23,11 +23,15 @@
 #include "sideslip/eval/run_pipeline.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/data_files.hpp"
+#include "sideslip/formats/text_file.hpp"
 #include "sideslip/reports/run_report.hpp"
-#include "sideslip/truth/truth_source.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
+#include "sideslip/truth/log_consistency.hpp"
+#include "sideslip/truth/truth_source.hpp"
 #include "sideslip/units.hpp"
+#include "used_files.hpp"
 #include "whole_number_flag.hpp"
+#include "window_source.hpp"
 
 namespace sideslip::cli {
 namespace {
@@ -101,10 +105,6 @@ RunConfig effective_config(const RunOptions& o) {
   return config;
 }
 
-VehicleParams load_vehicle(const std::string& path) {
-  return load_vehicle_file(require_input_file(path, "vehicle file")).params;
-}
-
 void run(const RunOptions& o) {
   const RunConfig config = effective_config(o);
   const nlohmann::json config_json = run_config_to_json(config);
@@ -115,19 +115,29 @@ void run(const RunOptions& o) {
   if (o.file.empty()) throw InputError("run: a maneuver file is required (sideslip run FILE.csv)");
   // A relative name not in the current directory may be one of the installed data (data_files.hpp).
   const std::string file = locate_input_file(o.file);
+  const bool default_vehicle = !o.vehicle && config.vehicle_path == RunConfig{}.vehicle_path;
+  const std::optional<std::string> config_file =
+      o.config ? std::optional<std::string>(locate_input_file(*o.config)) : std::nullopt;
+  const std::string vehicle_file = require_input_file(config.vehicle_path, "vehicle file",
+                                                      vehicle_note(o.vehicle.has_value(), config.vehicle_path, config_file));
   // Every file the command reads: the trace may never be one of them (formats/atomic_file.hpp).
-  std::vector<std::string> inputs = {file, locate_input_file(config.vehicle_path)};
-  if (o.config) inputs.push_back(locate_input_file(*o.config));
+  std::vector<std::string> inputs = {file, vehicle_file};
+  if (config_file) inputs.push_back(*config_file);
   for (const std::string& f : estimator_input_files(config.estimators)) inputs.push_back(f);
   std::vector<std::string> outputs;
   if (o.trace) outputs.push_back(*o.trace);
   check_output_targets(outputs, inputs);
-  const VehicleParams vehicle = load_vehicle(config.vehicle_path);
+  print_log(used_files_line("sideslip", vehicle_file, default_vehicle, config_file));
+  const VehicleParams vehicle = load_vehicle_file(vehicle_file).params;
+  // Settings plausible in form but not in size (a latency of 40 s where 40 ms was meant).
+  const std::vector<std::string> settings_warnings = consistency_warnings(
+      sensor_settings_findings(config.sensors), config.input.consistency, o.config.value_or("run config"));
 
   // Build the estimators first: an unknown id or bad setting is reported before any file is read.
   EstimatorSet estimators(config, vehicle);
   const TruthAtPeriod truth =
-      read_truth(log_file_spec(file, config), config, vehicle, o.from_s || o.to_s ? "--from/--to" : "key 'window'");
+      read_truth(log_file_spec(file, config), config, vehicle,
+                 window_source(config.window, o.from_s.has_value(), o.to_s.has_value()));
   const Trace& truth_at_T = truth.at_period.trace;
   // A step is scored when t − t0 ≥ the settling time (eval/runner.cpp): none would be scored, and every
   // metric would read 0.000, when the maneuver is not longer than that.
@@ -138,8 +148,10 @@ void run(const RunOptions& o) {
         o.config ? *o.config + ": " : std::string(), config.metrics.settling_time_s, file, scored_span_s));
   }
   for (const TimeGap& gap : truth.accepted_gaps) print_log(accepted_gap_warning(file, gap));
+  for (const std::string& line : settings_warnings) print_log(line);
+  for (const std::string& line : truth.consistency_warnings) print_log(line);
   print_log(fmt::format("sideslip: {}: {} rows{}, {} steps at T = {} s ({}), speed source {}, seed {}\n",
-                        file, truth.file_rows, window_note(truth.at_period, config.window), truth_at_T.size(),
+                        is_standard_input(file) ? kStandardInputName : file, truth.file_rows, window_note(truth.at_period, config.window), truth_at_T.size(),
                         config.estimators.period_s,
                         truth.at_period.method == ResampleMethod::kDecimation ? "decimated" : "interpolated",
                         to_string(resolve_speed_source(truth_at_T, config.sensors)), config.seed));
@@ -157,6 +169,24 @@ void run(const RunOptions& o) {
         "deg/s, ax {:.4f} m/s2, ay {:.4f} m/s2, steer {:.4f} deg (removed)\n",
         to_string(config.calibration.mode), calibration.start_s, calibration.end_s, calibration.samples,
         units::rad_to_deg(off.yaw_rate_rad_s), off.ax_mps2, off.ay_mps2, units::rad_to_deg(off.steer_rad)));
+  }
+  // Errors of a run whose every step was invalid would read as if the estimates were exact (0.000).
+  const auto invalid = [](const Metrics& m) { return m.counts.every_step_invalid(); };
+  if (!result.metrics.empty() && std::all_of(result.metrics.begin(), result.metrics.end(), invalid)) {
+    const StepCounts& c = result.metrics.front().counts;
+    throw InputError(fmt::format(
+        "{}: no valid step to score: every scored step of every estimator was a fault ({} of {}) or below "
+        "the "
+        "estimator's minimum speed ({} of {}, estimators.min_speed_mps); the errors would measure the held "
+        "initial state",
+        file, c.fault_steps, c.steps, c.low_speed_steps, c.steps));
+  }
+  for (const Metrics& m : result.metrics) {
+    if (invalid(m))
+      print_log(
+          fmt::format("sideslip: warning: {}: {}: every scored step was a fault or below its minimum speed: "
+                      "its errors measure the held initial state, not an estimate\n",
+                      file, m.estimator));
   }
   if (recorder) write_file_atomically(*o.trace, recorder->to_csv(config_json), inputs);
 
@@ -183,7 +213,7 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "Run every estimator on one maneuver file and print the errors");
   cmd->add_option("file", options->file,
                   "Maneuver file: CarSim-style CSV or VBOX .vbo (recognised by content); any log via a "
-                  "column map");
+                  "column map; - reads standard input");
   cmd->add_option("--vehicle", options->vehicle, "Vehicle JSON (default configs/vehicles/big_suv.json)");
   cmd->add_option("--config", options->config, "Run config JSON (see --print-config)");
   cmd->add_option("--noise", options->noise,
@@ -198,7 +228,8 @@ void add_run_command(CLI::App& app) {
                   "overrides estimators.ids");
   cmd->add_option("--format", options->format, "Output: table (default), json or csv")
       ->check(one_of("--format", {"table", "json", "csv"}));
-  cmd->add_option("--trace", options->trace, "Write the per-sample trace CSV here");
+  cmd->add_option("--trace", options->trace,
+                  "Write the per-sample trace CSV here (missing directories are created)");
   cmd->add_option("--from", options->from_s,
                   "Start of the time window, in the file's time (s); replaces window.start_s");
   cmd->add_option("--to", options->to_s,

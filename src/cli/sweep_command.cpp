@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <string>
 #include <thread>
@@ -14,12 +16,16 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "estimator_input_files.hpp"
-#include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/config/sweep_config.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/formats/data_files.hpp"
 #include "sideslip/reports/sweep_output.hpp"
 #include "sideslip/reports/sweep_output_lock.hpp"
 #include "sideslip/sweep/sweep.hpp"
 #include "sideslip/config/sweep_config.hpp"
+#include "used_files.hpp"
+#include "sideslip/formats/atomic_file.hpp"
+#include "sideslip/reports/sweep_manifest.hpp"
 #include "whole_number_flag.hpp"
 
 namespace sideslip::cli {
@@ -48,6 +54,31 @@ std::vector<std::string> sweep_input_files(const std::string& config_path, const
   return files;
 }
 
+// Every vehicle file the sweep's scenarios read (the estimators' and the simulated ones), as found.
+std::vector<std::string> sweep_vehicle_files(const SweepConfig& config) {
+  std::vector<std::string> files;
+  const auto add = [&files](const std::string& path) {
+    const std::string found = locate_input_file(path);
+    if (std::find(files.begin(), files.end(), found) == files.end()) files.push_back(found);
+  };
+  // Only a grid axis of key "vehicle" changes it: its values, the other axes at their first (the grid may
+  // be far too large to walk; the run count is checked later).
+  std::vector<std::size_t> points = {0};
+  std::size_t stride = 1;
+  for (std::size_t a = config.grid.size(); a-- > 0;) {
+    if (config.grid[a].key == "vehicle")
+      for (std::size_t v = 1; v < config.grid[a].values.size(); ++v) points.push_back(v * stride);
+    stride *= config.grid[a].values.size();
+  }
+  for (std::size_t c = 0; c < config.cases.size(); ++c) {
+    for (const std::size_t g : points) {
+      add(scenario_run_config(config, c, g).vehicle_path);
+      if (const auto sim = scenario_simulation(config, c, g); sim && !sim->vehicle.empty()) add(sim->vehicle);
+    }
+  }
+  return files;
+}
+
 void run_sweep_command(const SweepArgs& args) {
   SweepConfig config = load_sweep_config(args.config);
   if (args.seeds) {
@@ -67,11 +98,11 @@ void run_sweep_command(const SweepArgs& args) {
   if (args.shard) options.shard = parse_shard(*args.shard, "--shard");
   const std::string out = args.out.value_or(fmt::format("out/{}", config.name));
   const std::vector<std::string> inputs = sweep_input_files(args.config, config);
-  check_output_targets(options.shard.count > 1
-                           ? std::vector<std::string>{shard_output_path(out, options.shard.index,
-                                                                        options.shard.count)}
-                           : sweep_output_paths(out),
+  check_output_targets(options.shard.count > 1 ? std::vector<std::string>{shard_output_path(
+                                                     out, options.shard.index, options.shard.count)}
+                                               : sweep_output_paths(out),
                        inputs);
+  print_log(sweep_used_files_line(locate_input_file(args.config), sweep_vehicle_files(config)));
   const bool tty = isatty(fileno(stderr)) != 0;
   if (tty) {
     options.progress = [](std::size_t done, std::size_t total) {
@@ -83,10 +114,17 @@ void run_sweep_command(const SweepArgs& args) {
   // own (shard_K_of_N.json), so the shards of one sweep may run side by side into one directory.
   std::optional<SweepOutputLock> lock;
   if (options.shard.count == 1) lock.emplace(out);
+  // A shard records each input's hash (taken before the runs read them), so that merge refuses shards
+  // computed on two versions of one file.
+  std::map<std::string, std::string> input_hashes;
+  if (options.shard.count > 1)
+    for (const std::string& f : inputs) input_hashes.try_emplace(f, fnv1a64_hex(fnv1a64_of_file(f)));
   const auto start = std::chrono::steady_clock::now();
-  const SweepResults results = run_sweep(config, options);
+  SweepResults results = run_sweep(config, options);
+  for (const std::string& line : results.warnings) print_log(line);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.shard.count > 1) {
+    results.input_hashes = std::move(input_hashes);
     const std::string path = write_shard_output(out, results, inputs);
     print_log(fmt::format("sweep: shard {}/{}: {} of {} runs in {:.2f} s with {} jobs -> {}\n",
                           options.shard.index, options.shard.count, results.runs.size(), results.total_runs,
@@ -108,7 +146,7 @@ void add_sweep_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("sweep", "Run a sweep config (cases x grid x seeds) in parallel, write tables");
   cmd->add_option("config", args->config, "Sweep config JSON (e.g. configs/paper.json)")->required();
-  cmd->add_option("--out", args->out, "Output directory (default out/<config name>)");
+  cmd->add_option("--out", args->out, "Output directory, created when missing (default out/<config name>)");
   cmd->add_option("--jobs", args->jobs, "Worker threads (default: all cores)")
       ->check(whole_number_at_least("--jobs", 1));
   cmd->add_option("--shard", args->shard,

@@ -7,6 +7,8 @@
 #include "sideslip/config/estimator_settings_json.hpp"
 #include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/formats/data_files.hpp"
+#include "sideslip/formats/input_settings_table.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
 #include "sideslip/units.hpp"
@@ -101,14 +103,23 @@ InputLimits input_limits_from_json(JsonObjectReader& r, InputLimits limits) {
       r.fail("time_gaps", fmt::format("unknown value '{}' (known: error, accept)", v));
     }
   }
+  read_settings(r, input_settings_table(), limits);
   r.finish();
   return limits;
 }
 
 nlohmann::json input_limits_to_json(const InputLimits& limits) {
-  return {{"max_log_mib", static_cast<double>(limits.max_log_bytes) / static_cast<double>(1 << 20)},
-          {"max_time_gap_samples", limits.max_time_gap_samples},
-          {"time_gaps", limits.accept_time_gaps ? "accept" : "error"}};
+  nlohmann::json j = {
+      {"max_log_mib", static_cast<double>(limits.max_log_bytes) / static_cast<double>(1 << 20)},
+      {"max_time_gap_samples", limits.max_time_gap_samples},
+      {"time_gaps", limits.accept_time_gaps ? "accept" : "error"}};
+  // The table's keys only when they differ from the default: configs and results that do not set them
+  // print as before the keys existed (results bit-identical).
+  const nlohmann::json table = settings_to_json(input_settings_table(), limits);
+  const nlohmann::json defaults = settings_to_json(input_settings_table(), InputLimits{});
+  for (const auto& [key, value] : table.items())
+    if (value != defaults.at(key)) j[key] = value;
+  return j;
 }
 
 }  // namespace
@@ -120,7 +131,7 @@ SensorSettings sensor_preset(const std::string& name, const std::string& what) {
 }
 
 RunConfig run_config_from_reader(JsonObjectReader& r, RunConfig c) {
-  c.vehicle_path = r.string_or("vehicle", c.vehicle_path);
+  c.vehicle_path = r.path_or("vehicle", c.vehicle_path);
   if (c.vehicle_path.empty()) r.fail("vehicle", "must name a vehicle file");
   c.seed = r.unsigned_integer_or("seed", c.seed);
   if (auto s = r.object("sensors")) c.sensors = sensors_from_json(*s, c.sensors);
@@ -145,15 +156,16 @@ RunConfig run_config_from_reader(JsonObjectReader& r, RunConfig c) {
 }
 
 RunConfig run_config_from_json(const nlohmann::json& j, const std::string& source, const std::string& path,
-                               RunConfig base) {
+                               RunConfig base, const std::string& paths_directory) {
   JsonObjectReader r(j, source, path);
+  r.look_up_paths_in(paths_directory);
   RunConfig c = run_config_from_reader(r, std::move(base));
   r.finish();
   return c;
 }
 
 RunConfig load_run_config(const std::string& path, RunConfig base) {
-  return run_config_from_json(parse_json_file(path), path, "", std::move(base));
+  return run_config_from_json(parse_json_file(path), path, "", std::move(base), config_file_directory(path));
 }
 
 nlohmann::json run_config_to_json(const RunConfig& c) {

@@ -1,10 +1,12 @@
 #include "sideslip/formats/json_reader.hpp"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -98,8 +100,10 @@ void reject_deep_nesting(std::string_view text, const std::string& source) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
     if (c == '"') {
@@ -226,6 +230,11 @@ double JsonObjectReader::non_negative_number_or(std::string_view key, double fal
 long long JsonObjectReader::integer_or(std::string_view key, long long fallback) {
   const nlohmann::json* j = find(key);
   if (j == nullptr) return fallback;
+  if (j->is_number_float() && std::isfinite(j->get<double>()) &&
+      j->get<double>() == std::floor(j->get<double>()) && std::abs(j->get<double>()) < 9.2e18) {
+    fail(key, fmt::format("expected an integer, got {} (written with a fraction or exponent: write {:.0f})",
+                          j->dump(), j->get<double>()));
+  }
   if (!j->is_number_integer()) fail(key, fmt::format("expected an integer, got {}", type_name(*j)));
   // nlohmann keeps integers above 2^63 - 1 unsigned: reading them as long long would wrap them negative.
   if (j->is_number_unsigned() && j->get<std::uint64_t>() > static_cast<std::uint64_t>(LLONG_MAX))
@@ -239,8 +248,13 @@ std::uint64_t JsonObjectReader::unsigned_integer_or(std::string_view key, std::u
   if (j->is_number_float()) {
     // An integer beyond 2^64 - 1 is parsed as a double: say so rather than "not an integer".
     const double v = j->get<double>();
-    if (v == std::floor(v) && v >= 0.0)
+    // 2^64 is the first double beyond; below it an integral value was written with a fraction or an
+    // exponent (1e3): name that, not the bound ("must be <= 18446744073709551615 (got 1000.0)").
+    if (v == std::floor(v) && v >= 18446744073709551616.0)
       fail(key, fmt::format("must be <= {} (got {})", UINT64_MAX, j->dump()));
+    if (v == std::floor(v) && v >= 0.0)
+      fail(key, fmt::format("expected an integer, got {} (written with a fraction or exponent: write {:.0f})",
+                            j->dump(), v));
   }
   if (!j->is_number_integer()) fail(key, fmt::format("expected an integer, got {}", type_name(*j)));
   if (!j->is_number_unsigned()) fail(key, fmt::format("must be >= 0 (got {})", j->get<long long>()));
@@ -269,7 +283,25 @@ std::optional<JsonObjectReader> JsonObjectReader::object(std::string_view key) {
   const nlohmann::json* j = find(key);
   if (j == nullptr) return std::nullopt;
   if (!j->is_object()) fail(key, fmt::format("expected an object, got {}", type_name(*j)));
-  return JsonObjectReader(*j, source_, key_path(key));
+  JsonObjectReader child(*j, source_, key_path(key));
+  child.look_up_paths_in(paths_directory_);
+  return child;
+}
+
+std::string JsonObjectReader::path_in_file(const std::string& written) const {
+  namespace fs = std::filesystem;
+  if (paths_directory_.empty() || written.empty() || fs::path(written).is_absolute()) return written;
+  const fs::path candidate = fs::path(paths_directory_) / written;
+  struct stat info {};
+  if (::lstat(candidate.c_str(), &info) != 0) return written;
+  std::error_code error;
+  if (fs::equivalent(candidate, fs::path(written), error) && !error) return written;  // the same file
+  return candidate.lexically_normal().string();
+}
+
+std::string JsonObjectReader::path_or(std::string_view key, std::string fallback) {
+  if (!has(key)) return fallback;
+  return path_in_file(string(key));
 }
 
 void JsonObjectReader::finish() const {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <span>
@@ -18,6 +19,7 @@
 #include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/estimators/estimator_settings_table.hpp"
 #include "sideslip/estimators/fusion_settings_table.hpp"
+#include "sideslip/formats/input_settings_table.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
 
 namespace sideslip::architecture {
@@ -88,17 +90,31 @@ void for_each_section(Fn&& fn) {
      "12-26).",
      ekf_settings_table(), defaults.estimators.ekf);
   fn("estimators.fusion",
-     "The fusion EKF beyond the paper (README \"Beyond the paper\"); `include/sideslip/estimators/"
+     "The fusion EKF beyond the paper ([fusion.md](fusion.md)); `include/sideslip/estimators/"
      "fusion_settings.hpp` says where each default comes from. Besides each key's bounds, `min_friction` ≤ "
      "`initial_friction` ≤ `max_friction` and `min_cornering_scale` ≤ 1 ≤ `max_cornering_scale`.",
      fusion_settings_table(), defaults.estimators.fusion);
+  fn("input",
+     "The maneuver log (`include/sideslip/formats/input_limits.hpp`). The block's keys `max_log_mib`, "
+     "`max_time_gap_samples` and `time_gaps` are the README's (section \"Config\"); `consistency` is printed "
+     "by `--print-config` only when it is not the default.",
+     input_settings_table(), defaults.input);
+}
+
+// Keys a block reads beside its table (older keys the README's Config table documents), and the table
+// keys printed only when set (so that configs and results that do not set them print as before).
+const std::map<std::string, std::set<std::string>> kKeysBesideTheTable = {
+    {"input", {"max_log_mib", "max_time_gap_samples", "time_gaps"}}};
+RunConfig config_printing_every_table_key() {
+  RunConfig c;
+  c.input.consistency = InputLimits::Consistency::kStrict;
+  return c;
 }
 
 std::string config_reference_markdown() {
   std::string page = fmt::format(
       "# Config reference\n\n"
-      "The keys of the run config's settings blocks (README section \"Config\" has the rest), generated "
-      "from\n"
+      "The keys of the run config's settings blocks ([config.md](config.md) has the rest), generated from\n"
       "the settings tables (`include/sideslip/setting_table.hpp`, one table per settings struct, e.g.\n"
       "`src/estimators/fusion_settings_table.cpp`). The same tables read and write the config and check the\n"
       "values, so this page cannot disagree with the tool: `tests/architecture/config_reference_test.cpp`\n"
@@ -146,7 +162,7 @@ TEST(ConfigReference, TheCommittedPageIsWhatTheSettingsTablesGive) {
 // table, none documented that the config lacks.
 TEST(ConfigReference, EachSectionListsTheKeysThePrintedConfigHas) {
   const std::string page = read_text(kRoot / kPage);
-  const nlohmann::json printed = run_config_to_json(RunConfig{});
+  const nlohmann::json printed = run_config_to_json(config_printing_every_table_key());
   for_each_section([&](std::string_view section, std::string_view, auto, const auto&) {
     std::set<std::string> listed;
     const std::string prefix = fmt::format("| `{}.", section);
@@ -160,26 +176,43 @@ TEST(ConfigReference, EachSectionListsTheKeysThePrintedConfigHas) {
     std::string pointer = fmt::format("/{}", section);
     std::replace(pointer.begin(), pointer.end(), '.', '/');
     std::set<std::string> keys;
-    for (const auto& [key, value] : printed.at(nlohmann::json::json_pointer(pointer)).items())
+    const auto beside = kKeysBesideTheTable.find(std::string(section));
+    for (const auto& [key, value] : printed.at(nlohmann::json::json_pointer(pointer)).items()) {
+      if (beside != kKeysBesideTheTable.end() && beside->second.contains(key)) continue;
       if (!value.is_object() && !value.is_array()) keys.insert(key);
+    }
     EXPECT_EQ(listed, keys) << section;
   });
 }
 
-// One source: the README's Config table links to a generated section instead of listing its keys.
-TEST(ConfigReference, TheReadmeListsNoKeyOfAGeneratedSection) {
-  const std::vector<std::string> readme = split_lines(read_text(kRoot / "README.md"));
+// The keys read beside a table are printed and documented in the config page's table.
+TEST(ConfigReference, KeysBesideATableArePrintedAndOnTheConfigPage) {
+  const std::string page = read_text(kRoot / "docs/config.md");
+  const nlohmann::json printed = run_config_to_json(RunConfig{});
+  for (const auto& [section, keys] : kKeysBesideTheTable) {
+    for (const std::string& key : keys) {
+      EXPECT_TRUE(printed.at(section).contains(key)) << section << "." << key;
+      EXPECT_NE(page.find(fmt::format("| `{}.{}` |", section, key)), std::string::npos)
+          << section << "." << key;
+    }
+  }
+}
+
+// One source: the config page's table links to a generated section instead of listing its keys.
+TEST(ConfigReference, TheConfigPageListsNoKeyOfAGeneratedSection) {
+  const std::vector<std::string> readme = split_lines(read_text(kRoot / "docs/config.md"));
   const auto links_here = [](const std::string& line) {
-    return line.find("](docs/config_reference.md") != std::string::npos;
+    return line.find("](config_reference.md") != std::string::npos;
   };
-  EXPECT_TRUE(std::any_of(readme.begin(), readme.end(), links_here)) << "README.md does not link " << kPage;
+  EXPECT_TRUE(std::any_of(readme.begin(), readme.end(), links_here))
+      << "docs/config.md does not link " << kPage;
   for_each_section([&](std::string_view section, std::string_view, auto table, const auto&) {
     for (const auto& field : table) {
       const std::string key = fmt::format("`{}.{}`", section, field.key);
       for (const std::string& line : readme) {
         // The first cell names a row's keys (the others may mention keys as examples).
         if (line.starts_with("| `") && line.substr(0, line.find(" | ", 2)).find(key) != std::string::npos)
-          ADD_FAILURE() << "README.md lists " << key << ", which " << kPage << " documents: " << line;
+          ADD_FAILURE() << "docs/config.md lists " << key << ", which " << kPage << " documents: " << line;
       }
     }
   });

@@ -23,6 +23,9 @@ const std::string kRow0 = "0, 80, 0, 0, 0, 0, 0, 0\n";
 const std::string kRow1 = "0.04, 80, 0, 0, 0, 0, 0, 0\n";
 
 std::vector<std::string> run_csv(const std::string& csv) { return {"run", csv, "--vehicle", kVehicle}; }
+std::vector<std::string> replay_args(const ScratchDir& d, const std::string& log) {
+  return {"simulate", "--replay", log, "--vehicle", kVehicle, "-o", (d / "replay.csv").string()};
+}
 
 // A small VBOX .vbo log (Latin-1 degree signs, CR-LF) with CarSim's channel names and `rows`; line 26
 // is "[data]", the rows start on line 27.
@@ -382,11 +385,31 @@ const std::vector<BadInput>& catalogue() {
        "subcommand is required"},
       {"FlagRunWithoutFile", [](const ScratchDir&) { return std::vector<std::string>{"run"}; },
        "a maneuver file is required"},
-      {"FlagTraceIntoMissingDirectory",
+      // Missing directories of an output are created; a file where a directory must be is refused first.
+      {"FlagTraceUnderAFile",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"run", kGoodCsv, "--trace", (d / "no" / "such" / "t.csv").string()};
+         return std::vector<std::string>{"run", kGoodCsv, "--trace",
+                                         (fs::path(file(d, "f.txt", "x")) / "such" / "t.csv").string()};
        },
-       "t\\.csv: cannot write file: No such file or directory"},
+       "t\\.csv: cannot create the output directory: '.*/f\\.txt' is not a directory"},
+      {"SimulateOutputUnderAFile",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"simulate", "--maneuver", "dlc", "--speed-kmh", "60", "-o",
+                                         (fs::path(file(d, "f.txt", "x")) / "s.csv").string()};
+       },
+       "s\\.csv: cannot create the output directory: '.*/f\\.txt' is not a directory"},
+      {"SweepOutUnderAFile",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"sweep", kSourceDir + "/configs/paper.json", "--out",
+                                         (fs::path(file(d, "f.txt", "x")) / "out").string()};
+       },
+       "results\\.json: cannot create the output directory: '.*/f\\.txt' is not a directory"},
+      {"IdentifyOutputUnderAFile",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"identify", kGoodCsv, "--vehicle", kVehicle, "-o",
+                                         (fs::path(file(d, "f.txt", "x")) / "v.json").string()};
+       },
+       "v\\.json: cannot create the output directory: '.*/f\\.txt' is not a directory"},
       {"FlagVehicleMissing",
        [](const ScratchDir& d) {
          return std::vector<std::string>{"run", kGoodCsv, "--vehicle", (d / "v.json").string()};
@@ -397,7 +420,18 @@ const std::vector<BadInput>& catalogue() {
          return std::vector<std::string>{"run", kGoodCsv, "--vehicle", "configs/vehicles/no_such_car.json"};
        },
        "configs/vehicles/no_such_car\\.json: vehicle file not found \\(looked in the current directory "
-       "\\(.*\\).* and the install prefix \\(.*share/sideslip\\)\\)"},
+       "\\(.*\\).*, the source tree \\(.*\\) and the install prefix \\(.*share/sideslip\\); "
+       "SIDESLIP_DATA_DIR=DIR adds the directory holding the shipped configs/ and data/\\)"},
+      {"FlagVehicleMissingBesideItsConfig",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"run", kGoodCsv, "--config",
+                                         file(d, "c.json", R"({"vehicle": "no_such_car.json"})")};
+       },
+       "no_such_car\\.json: vehicle file not found \\(named by the config, not beside it \\(/.*\\); looked in "
+       "the current directory"},
+      {"RunFromStandardInputThatIsADevice",
+       [](const ScratchDir&) { return std::vector<std::string>{"run", "-", "--vehicle", kVehicle}; },
+       "standard input: cannot read file: is a character device, not a regular file"},
       {"FlagManeuverConfigMissingSaysWhereItLooked",
        [](const ScratchDir& d) {
          return std::vector<std::string>{"simulate",
@@ -432,7 +466,7 @@ const std::vector<BadInput>& catalogue() {
              "simulate", "--maneuver", "dlc", "--speed-kmh", "fast", "-o", (d / "sim.csv").string()};
        },
        "--speed-kmh"},
-      // --- identify (README section "`sideslip identify`"): nothing written, never a bad vehicle file ---
+      // --- identify (docs/cli.md#sideslip-identify): nothing written, never a bad vehicle file ---
       {"IdentifyNoReference",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
@@ -494,6 +528,60 @@ const std::vector<BadInput>& catalogue() {
              "simulate", "--maneuver", "donut", "--speed-kmh", "80", "-o", (d / "sim.csv").string()};
        },
        "--maneuver"},
+      // --- simulate --replay (docs/validation.md) ---
+      {"ReplayLogWithoutSteering",
+       [](const ScratchDir& d) {
+         return replay_args(d, file(d, "nosteer.csv", "Time, Vx, Vy, AVz, Ax, Ay\n0, 80, 0, 0, 0, 0\n"));
+       },
+       "nosteer\\.csv: missing required column: 'Steer_L1'/'Steer_R1' \\(road-wheel angles\\)"},
+      {"ReplayLogWithoutSpeed",
+       [](const ScratchDir& d) {
+         return replay_args(
+             d, file(d, "nospeed.csv", "Time, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n0, 0, 0, 0, 0, 0, 0\n"));
+       },
+       "nospeed\\.csv: missing required column 'Vx'"},
+      {"ReplayBadRow",
+       [](const ScratchDir& d) {
+         return replay_args(d, file(d, "bad.csv", kHeader + kRow0 + "0.04, 80, 0, abc, 0, 0, 0, 0\n"));
+       },
+       "bad\\.csv:3"},
+      {"ReplayWindowOutsideTheLog",
+       [](const ScratchDir& d) {
+         std::vector<std::string> args = replay_args(d, kGoodCsv);
+         args.insert(args.end(), {"--from", "20"});
+         return args;
+       },
+       "--from/--to: start 20 s is outside the log"},
+      {"ReplayWithAManeuver",
+       [](const ScratchDir& d) {
+         std::vector<std::string> args = replay_args(d, kGoodCsv);
+         args.insert(args.end(), {"--maneuver", "dlc"});
+         return args;
+       },
+       "--maneuver: does not apply to --replay"},
+      {"ReplayFlagWithoutReplay",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"simulate", "--maneuver", "dlc", "--speed-kmh",           "80",
+                                         "--from",   "1",          "-o",  (d / "sim.csv").string()};
+       },
+       "--from: only with --replay LOG"},
+      {"ReplayVehicleWithoutSimulationSection",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"simulate",
+                                         "--replay",
+                                         kGoodCsv,
+                                         "--vehicle",
+                                         kSourceDir + "/configs/vehicles/mismatch/big_suv_cf_plus30.json",
+                                         "-o",
+                                         (d / "replay.csv").string()};
+       },
+       "big_suv_cf_plus30\\.json: key 'simulation': missing"},
+      {"ReplayOutputOntoTheLog",
+       [](const ScratchDir& d) {
+         const std::string log = file(d, "log.csv", slurp(kGoodCsv));
+         return std::vector<std::string>{"simulate", "--replay", log, "--vehicle", kVehicle, "-o", log};
+       },
+       "log\\.csv: is the input file"},
   };
   return cases;
 }

@@ -6,7 +6,7 @@
 
 namespace sideslip {
 
-// The size caps of the inputs (README "Performance and robustness", docs/hardening.md): a JSON
+// The size caps of the inputs (docs/config.md#run-config, docs/hardening.md): a JSON
 // file (run config, sweep config, vehicle, maneuver, shard) holds at most 16 MiB; a maneuver log
 // at most 2 GiB unless the run config's "input.max_log_mib" says otherwise.
 inline constexpr std::uint64_t kMaxJsonFileBytes = std::uint64_t{16} << 20;
@@ -21,5 +21,15 @@ inline constexpr std::uint64_t kMaxShardFileBytes = std::uint64_t{1} << 30;
 // InputError "PATH: cannot open file: REASON" / "PATH: cannot read file: REASON" /
 // "PATH: file too large: more than N bytes (…)".
 std::string read_text_file(const std::string& path, std::uint64_t max_bytes);
+
+// How standard input is named in messages ("standard input:3:5: ...").
+inline constexpr const char* kStandardInputName = "standard input";
+
+// Standard input's bytes (a pipe or a redirected file), at most `max_bytes`, under the same checks and
+// messages as read_text_file, naming it kStandardInputName; a terminal is refused (a character device).
+std::string read_standard_input(std::uint64_t max_bytes);
+
+// InputError "NAME: file too large: more than N bytes (…)": the message of every capped input.
+[[noreturn]] void fail_too_large(const std::string& name, std::uint64_t max_bytes);
 
 }  // namespace sideslip

@@ -5,6 +5,7 @@
 // run. A shard writes shard_K_of_N.json (here); results.json, results.csv and tables.md are reports
 // (reports/sweep_result_files.hpp, reports/paper_tables.hpp).
 #include <cstddef>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -61,6 +62,13 @@ struct SweepResults {
   std::vector<RunRecord> runs;             // ascending run index
   std::vector<ScenarioSummary> scenarios;  // ascending scenario index (those this shard ran)
   std::string source;                      // the shard file it was read from, for messages ("" otherwise)
+  // Lines for stderr: failed consistency checks of the logs and settings (truth/log_consistency.hpp).
+  // Not written to any file.
+  std::vector<std::string> warnings;
+  // Shards only: each input file of the sweep (its config, vehicles, logs, maneuver configs, external
+  // estimators' files) → the FNV-1a 64 hash of its bytes when the shard ran (reports/sweep_manifest.hpp),
+  // so that merge refuses shards computed on two versions of one file.
+  std::map<std::string, std::string> input_hashes;
 };
 
 // The JSON object of a scenario's facts (results.json "scenarios", shard files).
