@@ -16,7 +16,6 @@ namespace {
 
 using Flags = std::set<std::string>;
 
-const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
 
 std::string help_of(const std::string& command) { return sideslip_stdout(command + " --help"); }
 

@@ -25,7 +25,6 @@
 namespace sideslip::architecture {
 namespace {
 
-const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
 constexpr const char* kPage = "docs/config_reference.md";
 constexpr const char* kWriteVariable = "SIDESLIP_WRITE_CONFIG_REFERENCE";
 

@@ -16,7 +16,6 @@
 namespace sideslip::architecture {
 namespace {
 
-const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
 
 struct Example {
   int line = 0;         // of the `$ ` line, 1-based

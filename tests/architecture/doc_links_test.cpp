@@ -17,7 +17,6 @@
 namespace sideslip::architecture {
 namespace {
 
-const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
 
 bool is_inside(const fs::path& file, const fs::path& root) {
   const fs::path rel = fs::weakly_canonical(file).lexically_relative(fs::weakly_canonical(root));
@@ -153,11 +152,6 @@ std::vector<std::string> broken_citations_under(const fs::path& root) {
   return broken;
 }
 
-std::string joined(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const std::string& l : lines) out += l + "\n";
-  return out;
-}
 
 // ---- The checker on hand-made input (so that the live tests below can fail).
 

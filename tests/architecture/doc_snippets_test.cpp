@@ -18,8 +18,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
+using sideslip::architecture::kRoot;
 
 sideslip::sim::SimulationResult simulator_page_example() {
   // docs/simulator.md snippet: body

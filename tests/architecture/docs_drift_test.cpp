@@ -23,7 +23,6 @@ namespace {
 
 using Names = std::set<std::string>;
 
-const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
 
 std::string readme() { return read_text(kRoot / "README.md"); }
 // The file formats page: the results of `run`, their columns and the trace.

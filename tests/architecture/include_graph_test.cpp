@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "architecture/component_graph.hpp"
+#include "architecture/repository_files.hpp"
 
 namespace sideslip::architecture {
 namespace {
@@ -30,11 +31,6 @@ const std::map<std::string, int> kFloorOf = {
     {"cli", 9},                                                     // the commands
 };
 
-std::string joined(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const std::string& l : lines) out += l + "\n";
-  return out;
-}
 
 ComponentGraph graph_of(const std::vector<std::pair<std::string, std::string>>& edges) {
   ComponentGraph g;
@@ -107,7 +103,6 @@ TEST(FloorViolations, FlagsSameFloorUpwardAndUnknown) {
 
 // ---- The tree itself.
 
-const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
 
 TEST(IncludeGraph, HasNoCycle) {
   const ComponentGraph graph = component_graph_of(kRoot);

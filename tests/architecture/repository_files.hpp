@@ -12,6 +12,16 @@ namespace sideslip::architecture {
 
 namespace fs = std::filesystem;
 
+// The repository root the architecture tests read.
+inline const fs::path kRoot = fs::path(SIDESLIP_SOURCE_DIR);
+
+// Lines joined into one text, each ended by a newline.
+inline std::string joined(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
 // Folders that are not part of the sources: CMake build trees (build, build-asan, ...), the outputs of
 // the scripts (out/) and git's own data.
 inline bool is_generated_folder(const fs::path& folder) {

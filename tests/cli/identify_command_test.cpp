@@ -10,12 +10,12 @@
 
 namespace {
 
+using sideslip::testing::kBigSuvFile;
 using sideslip::testing::kSourceDir;
 using sideslip::testing::Outcome;
 using sideslip::testing::slurp;
 namespace fs = std::filesystem;
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
 constexpr double kCf = 131600.0, kCr = 97800.0;
 
 class IdentifyCommand : public sideslip::testing::CliTest {
@@ -23,7 +23,7 @@ class IdentifyCommand : public sideslip::testing::CliTest {
   IdentifyCommand() : CliTest("cli", {}) {}
 
   nlohmann::json identify_json(const std::string& file, const std::string& extra = "") const {
-    const Outcome o = sideslip("identify '" + file + "' --vehicle '" + kVehicle + "' -o '" +
+    const Outcome o = sideslip("identify '" + file + "' --vehicle '" + kBigSuvFile + "' -o '" +
                                (dir_ / "fit.json").string() + "' --format json " + extra);
     EXPECT_EQ(o.code, 0) << o.err;
     return nlohmann::json::parse(o.out);
@@ -45,13 +45,13 @@ TEST_F(IdentifyCommand, RecoversTheBicycleFilesStiffnessesWithinOnePercent) {
 
 TEST_F(IdentifyCommand, WritesTheVehicleFileWithEveryOtherKeyKept) {
   const std::string file = kSourceDir + "/tests/data/bicycle_sine_0p01.csv";
-  const Outcome o = sideslip("identify '" + file + "' --vehicle '" + kVehicle + "' -o '" +
+  const Outcome o = sideslip("identify '" + file + "' --vehicle '" + kBigSuvFile + "' -o '" +
                              (dir_ / "fit.json").string() + "'");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(o.out.empty());
   EXPECT_NE(o.err.find("axle   stiffness_n_rad"), std::string::npos) << o.err;
   nlohmann::json written = nlohmann::json::parse(slurp(dir_ / "fit.json"));
-  nlohmann::json original = nlohmann::json::parse(slurp(kVehicle));
+  nlohmann::json original = nlohmann::json::parse(slurp(kBigSuvFile));
   EXPECT_NEAR(written["cornering_stiffness_front_n_per_rad"].get<double>() / kCf, 1.0, 0.01);
   written.erase("cornering_stiffness_front_n_per_rad");
   written.erase("cornering_stiffness_rear_n_per_rad");
@@ -61,7 +61,7 @@ TEST_F(IdentifyCommand, WritesTheVehicleFileWithEveryOtherKeyKept) {
   EXPECT_EQ(slurp(dir_ / "fit.json"), nlohmann::json::parse(slurp(dir_ / "fit.json")).dump(2) + "\n");
   // The written file is a vehicle file `run` reads; the same inputs write the same bytes.
   const std::string first = slurp(dir_ / "fit.json");
-  ASSERT_EQ(sideslip("identify '" + file + "' --vehicle '" + kVehicle + "' -o '" +
+  ASSERT_EQ(sideslip("identify '" + file + "' --vehicle '" + kBigSuvFile + "' -o '" +
                      (dir_ / "fit.json").string() + "'")
                 .code,
             0);
@@ -73,7 +73,7 @@ TEST_F(IdentifyCommand, WritesTheVehicleFileWithEveryOtherKeyKept) {
 // −0.9 % front, −0.1 % rear (load transfer and roll are not in the single-track model).
 TEST_F(IdentifyCommand, RecoversTheSimulatorsStiffnessesOnAMildSineSteer) {
   const std::string csv = (dir_ / "mild.csv").string();
-  ASSERT_EQ(sideslip("simulate --maneuver sine_steer_mild --mu high --speed-kmh 80 --vehicle '" + kVehicle +
+  ASSERT_EQ(sideslip("simulate --maneuver sine_steer_mild --mu high --speed-kmh 80 --vehicle '" + kBigSuvFile +
                      "' --maneuver-config '" + kSourceDir + "/configs/maneuvers/sine_steer_mild.json' -o '" +
                      csv + "'")
                 .code,
@@ -87,7 +87,7 @@ TEST_F(IdentifyCommand, RecoversTheSimulatorsStiffnessesOnAMildSineSteer) {
 // so the fitted (secant) stiffnesses are below the nominal (measured −5.4 % front, −17.6 % rear).
 TEST_F(IdentifyCommand, ALimitSineSteerGivesStiffnessesBelowTheNominal) {
   const std::string csv = (dir_ / "limit.csv").string();
-  ASSERT_EQ(sideslip("simulate --maneuver sine_steer_limit --mu high --speed-kmh 80 --vehicle '" + kVehicle +
+  ASSERT_EQ(sideslip("simulate --maneuver sine_steer_limit --mu high --speed-kmh 80 --vehicle '" + kBigSuvFile +
                      "' --maneuver-config '" + kSourceDir + "/configs/maneuvers/sine_steer_limit.json' -o '" +
                      csv + "'")
                 .code,
@@ -122,7 +122,7 @@ TEST_F(IdentifyCommand, HonoursTheRunConfigsInputLimits) {
   }
   const fs::path log = write("holed.csv", lines);
   const auto identify_with = [&](const std::string& config) {
-    return sideslip("identify '" + log.string() + "' --vehicle '" + kVehicle + "' --config '" +
+    return sideslip("identify '" + log.string() + "' --vehicle '" + kBigSuvFile + "' --config '" +
                     write("c.json", config).string() + "' -o '" + (dir_ / "fit.json").string() + "'");
   };
   const Outcome refused = identify_with("{}");

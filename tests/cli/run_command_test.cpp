@@ -19,12 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using sideslip::testing::kBigSuvFile;
 using sideslip::testing::kExe;
 using sideslip::testing::kSourceDir;
 using sideslip::testing::Outcome;
 using sideslip::testing::slurp;
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
 const std::string kFile025 = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 const std::string kFile01 = kSourceDir + "/tests/data/bicycle_sine_0p01.csv";
 
@@ -47,7 +47,7 @@ const std::string kRow0 = "0, 80, 0, 0, 0, 0, 0, 0\n";
 
 TEST_F(RunCommand, PrintsATableAtBothCarSimSteps) {
   for (const std::string& file : {kFile025, kFile01}) {
-    const Outcome o = sideslip("run '" + file + "' --vehicle '" + kVehicle + "'");
+    const Outcome o = sideslip("run '" + file + "' --vehicle '" + kBigSuvFile + "'");
     ASSERT_EQ(o.code, 0) << o.err;
     std::istringstream lines(o.out);
     std::string header, aoki, fw, ekf, extra;
@@ -66,7 +66,7 @@ TEST_F(RunCommand, PrintsATableAtBothCarSimSteps) {
 }
 
 TEST_F(RunCommand, JsonIsValidEmbedsTheConfigAndIsDeterministic) {
-  const std::string args = "run '" + kFile025 + "' --vehicle '" + kVehicle + "' --format json --seed 3";
+  const std::string args = "run '" + kFile025 + "' --vehicle '" + kBigSuvFile + "' --format json --seed 3";
   const Outcome a = sideslip(args), b = sideslip(args);
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(a.out, b.out);  // same inputs, identical bytes
@@ -90,16 +90,16 @@ TEST_F(RunCommand, JsonIsValidEmbedsTheConfigAndIsDeterministic) {
     }
   }
   // Another seed draws other noise.
-  const Outcome c = sideslip("run '" + kFile025 + "' --vehicle '" + kVehicle + "' --format json --seed 4");
+  const Outcome c = sideslip("run '" + kFile025 + "' --vehicle '" + kBigSuvFile + "' --format json --seed 4");
   EXPECT_NE(nlohmann::json::parse(c.out)["results"], j["results"]);
 }
 
 TEST_F(RunCommand, PrintedConfigFedBackGivesTheSameRun) {
-  const Outcome printed = sideslip("run --print-config --noise none --seed 9 --vehicle '" + kVehicle + "'");
+  const Outcome printed = sideslip("run --print-config --noise none --seed 9 --vehicle '" + kBigSuvFile + "'");
   ASSERT_EQ(printed.code, 0) << printed.err;
   const std::string config = write("config.json", printed.out);
   const Outcome direct =
-      sideslip("run '" + kFile01 + "' --noise none --seed 9 --vehicle '" + kVehicle + "' --format json");
+      sideslip("run '" + kFile01 + "' --noise none --seed 9 --vehicle '" + kBigSuvFile + "' --format json");
   const Outcome via_config = sideslip("run '" + kFile01 + "' --config '" + config + "' --format json");
   ASSERT_EQ(via_config.code, 0) << via_config.err;
   EXPECT_EQ(direct.out, via_config.out);
@@ -111,7 +111,7 @@ TEST_F(RunCommand, PrintedConfigFedBackGivesTheSameRun) {
 TEST_F(RunCommand, CsvFormatAndTraceFile) {
   const std::string trace = (dir_ / "trace.csv").string();
   const Outcome o =
-      sideslip("run '" + kFile025 + "' --vehicle '" + kVehicle + "' --format csv --trace '" + trace + "'");
+      sideslip("run '" + kFile025 + "' --vehicle '" + kBigSuvFile + "' --format csv --trace '" + trace + "'");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(o.out.rfind("estimator,max_abs_deg,mean_abs_deg,rms_deg,bias_deg,p95_abs_deg,", 0), 0u);
   EXPECT_EQ(std::count(o.out.begin(), o.out.end(), '\n'), 4);
@@ -143,7 +143,7 @@ TEST_F(RunCommand, CsvFormatAndTraceFile) {
     while (std::getline(cs, cell, ',')) cells.push_back(cell.empty() ? std::nan("") : std::stod(cell));
     max_abs = std::max(max_abs, std::abs(cells.at(beta_ekf) - cells[1]));
   }
-  const Outcome csv = sideslip("run '" + kFile025 + "' --vehicle '" + kVehicle + "' --format json");
+  const Outcome csv = sideslip("run '" + kFile025 + "' --vehicle '" + kBigSuvFile + "' --format json");
   EXPECT_NEAR(max_abs, nlohmann::json::parse(csv.out)["results"][2]["max_abs_deg"].get<double>(), 1e-6);
 }
 
@@ -154,66 +154,66 @@ TEST_F(RunCommand, CsvFormatAndTraceFile) {
 TEST_F(RunCommand, BadInputMissingRequiredColumn) {
   const std::string f =
       write("m.csv", "Time, Vx, Vy, Ax, Ay, Steer_SW\n0, 80, 0, 0, 0, 0\n0.1, 80, 0, 0, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kVehicle + "'", f + ": missing required column 'AVz'");
+  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ": missing required column 'AVz'");
 }
 
 TEST_F(RunCommand, BadInputNonNumericCell) {
   const std::string f = write("n.csv", kHeader + kRow0 + "0.04, 80, 0, x1, 0, 0, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kVehicle + "'",
+  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'",
                    f + ":3:14: not a number: 'x1' (column 'AVz')");
 }
 
 TEST_F(RunCommand, BadInputRaggedRow) {
   const std::string f = write("r.csv", kHeader + kRow0 + "0.04, 80, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kVehicle + "'", f + ":3: ragged row");
+  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ":3: ragged row");
 }
 
 TEST_F(RunCommand, BadInputNanOrInf) {
   const std::string f = write("f.csv", kHeader + kRow0 + "0.04, 80, 0, 0, 0, inf, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kVehicle + "'", f + ":3:20: not a finite number: 'inf'");
+  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ":3:20: not a finite number: 'inf'");
 }
 
 TEST_F(RunCommand, BadInputTimeNotIncreasing) {
   const std::string f =
       write("t.csv", kHeader + kRow0 + "0.04, 80, 0, 0, 0, 0, 0, 0\n0.02, 80, 0, 0, 0, 0, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kVehicle + "'", f + ":4: time not strictly increasing");
+  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ":4: time not strictly increasing");
 }
 
 TEST_F(RunCommand, BadInputEmptyFile) {
   const std::string f = write("e.csv", "");
-  expect_bad_input("run '" + f + "' --vehicle '" + kVehicle + "'", f + ": empty file");
+  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ": empty file");
 }
 
 TEST_F(RunCommand, BadInputHeaderOnly) {
   const std::string f = write("h.csv", kHeader);
-  expect_bad_input("run '" + f + "' --vehicle '" + kVehicle + "'", f + ":1: header only");
+  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ":1: header only");
 }
 
 TEST_F(RunCommand, BadInputShorterThanOneStep) {
   const std::string f = write("s.csv", kHeader + kRow0 + "0.025, 80, 0, 0, 0, 0, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kVehicle + "'",
+  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'",
                    f + ": the maneuver lasts 0.025 s (2 rows), shorter than one estimator step");
 }
 
 TEST_F(RunCommand, BadInputUnknownUnitInColumnMap) {
   const std::string c = write("c.json", R"({"columns": {"ay": {"column": "LatAcc", "unit": "gee"}}})");
-  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kVehicle + "' --config '" + c + "'",
+  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kBigSuvFile + "' --config '" + c + "'",
                    c + ": key 'columns.ay.unit': unknown unit 'gee'");
 }
 
 TEST_F(RunCommand, BadInputConfigKeysVehicleAndFlags) {
   const std::string c = write("c.json", R"({"estimators": {"ekf": {"speed_nosie_mps": 1}}})");
-  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kVehicle + "' --config '" + c + "'",
+  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kBigSuvFile + "' --config '" + c + "'",
                    c + ": key 'estimators.ekf.speed_nosie_mps': unknown key");
   const std::string v = write("v.json", R"({"mass_kg": -1})");
   expect_bad_input("run '" + kFile01 + "' --vehicle '" + v + "'",
                    v + ": key 'mass_kg': -1 is outside the physical range");
   const std::string ids = write("ids.json", R"({"estimators": {"ids": ["ekf", "kalman9"]}})");
-  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kVehicle + "' --config '" + ids + "'", "kalman9");
-  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kVehicle + "' --noise loud", "--noise");
-  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kVehicle + "' --format xml", "--format");
-  expect_bad_input("run --vehicle '" + kVehicle + "'", "a maneuver file is required");
-  expect_bad_input("run '" + (dir_ / "absent.csv").string() + "' --vehicle '" + kVehicle + "'",
+  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kBigSuvFile + "' --config '" + ids + "'", "kalman9");
+  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kBigSuvFile + "' --noise loud", "--noise");
+  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kBigSuvFile + "' --format xml", "--format");
+  expect_bad_input("run --vehicle '" + kBigSuvFile + "'", "a maneuver file is required");
+  expect_bad_input("run '" + (dir_ / "absent.csv").string() + "' --vehicle '" + kBigSuvFile + "'",
                    "absent.csv: cannot open file");
 }
 
@@ -227,7 +227,7 @@ namespace {
 // Both shipped files sample the same simulation: interpolating the 0.025 s file and decimating the
 // 0.01 s one must give nearly the same errors (noise-free, so only the interpolation error differs).
 TEST(ResampledFiles, InterpolatedAndDecimatedRunsAgree) {
-  const std::string flags = " --noise none --format json --vehicle '" + kVehicle + "' 2>/dev/null";
+  const std::string flags = " --noise none --format json --vehicle '" + kBigSuvFile + "' 2>/dev/null";
   const auto run = [&](const std::string& file) {
     const fs::path out = fs::temp_directory_path() / ("sideslip_agree_" + std::to_string(::getpid()));
     EXPECT_EQ(std::system(("'" + kExe + "' run '" + file + "'" + flags + " >'" + out.string() + "'").c_str()),

@@ -13,7 +13,6 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
 
 class VboRun : public CliTest {
  protected:
@@ -25,7 +24,7 @@ TEST_F(VboRun, VboAndItsCsvTwinGiveByteIdenticalResults) {
   for (const double start_of_day_s : {39197.85, 86396.0}) {  // 10:53:17.85, and across midnight
     const VboTwin twin = vbo_twin_of(source, start_of_day_s);
     const std::string vbo = write("twin.vbo", twin.vbo).string(), csv = write("twin.csv", twin.csv).string();
-    const std::string flags = " --vehicle '" + kVehicle + "' --estimators aoki,fw,ekf,fusion --seed 4";
+    const std::string flags = " --vehicle '" + kBigSuvFile + "' --estimators aoki,fw,ekf,fusion --seed 4";
     for (const std::string format : {"table", "csv", "json"}) {
       const Outcome a = sideslip("run '" + vbo + "'" + flags + " --format " + format + " --trace '" +
                                  (dir_ / "vbo_trace.csv").string() + "'");

@@ -17,7 +17,7 @@ nlohmann::json suv_json() {
     "wheel_radius_m": 0.38, "steering_ratio": 17.5})");
 }
 
-std::string error_of(const nlohmann::json& j) {
+std::string vehicle_error_of(const nlohmann::json& j) {
   return test::error_of([&] { vehicle_from_json(j, "v.json"); });
 }
 
@@ -47,19 +47,19 @@ TEST(VehicleJson, RoundTripsThroughToJson) {
 TEST(VehicleJson, UnknownKeysAndNonPhysicalValuesNameTheKey) {
   auto j = suv_json();
   j["mass_kg"] = 0;
-  EXPECT_EQ(error_of(j),
+  EXPECT_EQ(vehicle_error_of(j),
             "v.json: key 'mass_kg': 0 is outside the physical range of a road vehicle, 50 to 100000 kg");
   j = suv_json();
   j["cg_to_rear_axle_m"] = -1.7;
   EXPECT_EQ(
-      error_of(j),
+      vehicle_error_of(j),
       "v.json: key 'cg_to_rear_axle_m': -1.7 is outside the physical range of a road vehicle, 0.05 to 15 m");
   j = suv_json();
   j["wheelbase_m"] = 2.95;
-  EXPECT_EQ(error_of(j), "v.json: key 'wheelbase_m': unknown key");
+  EXPECT_EQ(vehicle_error_of(j), "v.json: key 'wheelbase_m': unknown key");
   j = suv_json();
   j.erase("yaw_inertia_kgm2");
-  EXPECT_EQ(error_of(j), "v.json: key 'yaw_inertia_kgm2': required key is missing");
+  EXPECT_EQ(vehicle_error_of(j), "v.json: key 'yaw_inertia_kgm2': required key is missing");
 }
 
 }  // namespace

@@ -123,7 +123,7 @@ TEST(StiffnessIdentification, LinearRangeKeepsOnlySmallAy) {
   EXPECT_NEAR(id.front.stiffness_n_per_rad / 80000.0, 1.0, 1e-9);
 }
 
-std::string error_of(const Trace& log, const StiffnessIdentificationSettings& s) {
+std::string identification_error_of(const Trace& log, const StiffnessIdentificationSettings& s) {
   try {
     identify_cornering_stiffnesses(log, kStep, test_vehicle(), s);
   } catch (const InputError& e) {
@@ -136,7 +136,7 @@ TEST(StiffnessIdentification, TooFewSamplesNamesTheCountAndTheThreshold) {
   StiffnessIdentificationSettings s;
   s.linear_ay_fraction = 1.0;
   s.min_samples = 1000;
-  const std::string e = error_of(exact_linear_log(8e4, 9.5e4), s);
+  const std::string e = identification_error_of(exact_linear_log(8e4, 9.5e4), s);
   EXPECT_NE(e.find("exact.csv: identify: 593 samples in the linear range"), std::string::npos) << e;
   EXPECT_NE(e.find("at least 1000 needed"), std::string::npos) << e;
 }
@@ -144,10 +144,10 @@ TEST(StiffnessIdentification, TooFewSamplesNamesTheCountAndTheThreshold) {
 TEST(StiffnessIdentification, NoFastSampleAndNoReferenceAreErrors) {
   StiffnessIdentificationSettings s;
   s.min_speed_mps = 30.0;
-  EXPECT_NE(error_of(exact_linear_log(8e4, 9.5e4), s).find("no sample at vx >= 30 m/s"), std::string::npos);
+  EXPECT_NE(identification_error_of(exact_linear_log(8e4, 9.5e4), s).find("no sample at vx >= 30 m/s"), std::string::npos);
   Trace no_reference = exact_linear_log(8e4, 9.5e4);
   no_reference.vy_mps.clear();
-  EXPECT_NE(error_of(no_reference, {}).find("no reference"), std::string::npos);
+  EXPECT_NE(identification_error_of(no_reference, {}).find("no reference"), std::string::npos);
 }
 
 // Forces that grow with the slip angle instead of opposing it (a sign error in the map): no stiffness.
@@ -155,7 +155,7 @@ TEST(StiffnessIdentification, ForcesAlongTheSlipGiveANonPositiveStiffnessError) 
   StiffnessIdentificationSettings s;
   s.linear_ay_fraction = 1.0;
   s.min_r_squared = 0.0;
-  const std::string e = error_of(exact_linear_log(-8e4, -9.5e4), s);
+  const std::string e = identification_error_of(exact_linear_log(-8e4, -9.5e4), s);
   EXPECT_NE(e.find("front cornering stiffness is -80000 N/rad, not positive"), std::string::npos) << e;
 }
 
@@ -181,7 +181,7 @@ TEST(StiffnessIdentification, AReferenceFromAnotherLogFailsTheRSquaredThreshold)
   for (std::size_t k = 0; k < log.size(); ++k) log.vy_mps[k] = 0.3 * std::cos(7.1 * log.time_s[k]);
   StiffnessIdentificationSettings s;
   s.linear_ay_fraction = 1.0;
-  const std::string e = error_of(log, s);
+  const std::string e = identification_error_of(log, s);
   EXPECT_NE(e.find("fit has R²"), std::string::npos) << e;
   EXPECT_NE(e.find("below the threshold 0.5"), std::string::npos) << e;
 }

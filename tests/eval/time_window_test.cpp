@@ -70,7 +70,7 @@ Trace rows_of(const Trace& log, std::size_t i0, std::size_t i1) {
   return t;
 }
 
-std::string error_of(const Trace& log, TimeWindow w, double period_s = 0.04) {
+std::string window_error_of(const Trace& log, TimeWindow w, double period_s = 0.04) {
   try {
     cut_to_window(log, w, period_s, "key 'window'");
   } catch (const InputError& e) {
@@ -138,25 +138,25 @@ TEST(TimeWindow, StepsFollowFromTheGrid) {
 
 TEST(TimeWindow, WindowsOutsideReversedOrShorterThanAStepAreErrors) {
   const Trace log = log_at(0.01, 401);  // 10 s to 14 s
-  std::string e = error_of(log, {9.0, 12.0});
+  std::string e = window_error_of(log, {9.0, 12.0});
   EXPECT_NE(e.find("log.csv: key 'window': start 9 s is outside the log"), std::string::npos) << e;
   EXPECT_NE(e.find("the log spans 10 s to 14 s"), std::string::npos) << e;
-  e = error_of(log, {11.0, 14.5});
+  e = window_error_of(log, {11.0, 14.5});
   EXPECT_NE(e.find("end 14.5 s is outside the log"), std::string::npos) << e;
-  e = error_of(log, {{}, 9.5});
+  e = window_error_of(log, {{}, 9.5});
   EXPECT_NE(e.find("end 9.5 s is outside the log"), std::string::npos) << e;
-  e = error_of(log, {15.0, {}});
+  e = window_error_of(log, {15.0, {}});
   EXPECT_NE(e.find("start 15 s is outside the log"), std::string::npos) << e;
-  e = error_of(log, {12.0, 11.0});
+  e = window_error_of(log, {12.0, 11.0});
   EXPECT_NE(e.find("end 11 s is not after start 12 s"), std::string::npos) << e;
-  e = error_of(log, {12.0, 12.0});
+  e = window_error_of(log, {12.0, 12.0});
   EXPECT_NE(e.find("is not after start"), std::string::npos) << e;
   // Three rows, 0.02 s, less than T = 0.04 s; one row between two samples holds none at all.
-  e = error_of(log, {11.995, 12.025});
+  e = window_error_of(log, {11.995, 12.025});
   EXPECT_NE(e.find("holds 3 samples spanning 0.02 s, less than one estimator step T = 0.04 s"),
             std::string::npos)
       << e;
-  e = error_of(log, {12.001, 12.009});
+  e = window_error_of(log, {12.001, 12.009});
   EXPECT_NE(e.find("holds 0 samples"), std::string::npos) << e;
   // Exactly one step: accepted, two grid points.
   EXPECT_EQ(resample_window(log, {11.995, 12.045}, 0.04, "w").trace.size(), 2u);

@@ -7,7 +7,7 @@
 namespace sideslip {
 namespace {
 
-std::string error_of(auto&& f) {
+std::string json_error_of(auto&& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -17,7 +17,7 @@ std::string error_of(auto&& f) {
 }
 
 TEST(ParseJsonText, SyntaxErrorNamesLineAndColumn) {
-  const auto msg = error_of([] { parse_json_text("{\n  \"a\": 1,\n  \"b\": ?\n}", "cfg.json"); });
+  const auto msg = json_error_of([] { parse_json_text("{\n  \"a\": 1,\n  \"b\": ?\n}", "cfg.json"); });
   EXPECT_NE(msg.find("cfg.json:3:8"), std::string::npos) << msg;
 }
 
@@ -27,7 +27,7 @@ TEST(ParseJsonText, AcceptsAByteOrderMark) {
 
 TEST(JsonObjectReader, UnknownKeyIsNamedWithItsPath) {
   const auto j = parse_json_text(R"({"sensors": {"yaw_rate_noise_deg_s": 0.2, "typo": 1}})", "c.json");
-  const auto msg = error_of([&] {
+  const auto msg = json_error_of([&] {
     JsonObjectReader top(j, "c.json");
     auto sensors = top.object("sensors");
     sensors->number("yaw_rate_noise_deg_s");
@@ -39,11 +39,11 @@ TEST(JsonObjectReader, UnknownKeyIsNamedWithItsPath) {
 TEST(JsonObjectReader, TypeAndRangeErrorsNameTheKey) {
   const auto j = parse_json_text(R"({"mass_kg": "heavy", "iz": -1, "n": 1.5})", "v.json");
   JsonObjectReader r(j, "v.json");
-  EXPECT_NE(error_of([&] { r.number("mass_kg"); }).find("key 'mass_kg': expected a number, got string"),
+  EXPECT_NE(json_error_of([&] { r.number("mass_kg"); }).find("key 'mass_kg': expected a number, got string"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { r.positive_number("iz"); }).find("key 'iz': must be > 0"), std::string::npos);
-  EXPECT_NE(error_of([&] { r.integer_or("n", 0); }).find("key 'n': expected an integer"), std::string::npos);
-  EXPECT_NE(error_of([&] { r.number("absent"); }).find("key 'absent': required key is missing"),
+  EXPECT_NE(json_error_of([&] { r.positive_number("iz"); }).find("key 'iz': must be > 0"), std::string::npos);
+  EXPECT_NE(json_error_of([&] { r.integer_or("n", 0); }).find("key 'n': expected an integer"), std::string::npos);
+  EXPECT_NE(json_error_of([&] { r.number("absent"); }).find("key 'absent': required key is missing"),
             std::string::npos);
   EXPECT_EQ(r.number_or("absent", 3.0), 3.0);
 }

@@ -13,13 +13,13 @@
 namespace sideslip {
 namespace {
 
-const char* kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
+const char* kCarsimHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
 
 using test::error_of;
 using test::reader_vehicle;
 
 TEST(ManeuverCsv, ConvertsCarSimUnitsToSiOnce) {
-  const std::string text = std::string(kHeader) +
+  const std::string text = std::string(kCarsimHeader) +
                            "0, 36, 3.6, 57.29577951308232, 1, 0.5, 2, 4\n"
                            "0.025, 72, 0, 0, 0, -1, 0, 0\n";
   const Trace t = trace_from_table(parse_maneuver_csv(text, "m.csv"), carsim_column_map(), reader_vehicle());
@@ -79,7 +79,7 @@ TEST(ManeuverCsvErrors, EmptyFile) {
 }
 
 TEST(ManeuverCsvErrors, HeaderOnly) {
-  EXPECT_EQ(error_of([] { parse_maneuver_csv(kHeader, "h.csv"); }), "h.csv:1: header only, no data rows");
+  EXPECT_EQ(error_of([] { parse_maneuver_csv(kCarsimHeader, "h.csv"); }), "h.csv:1: header only, no data rows");
   EXPECT_EQ(error_of([] { parse_maneuver_csv("Time,Vx\ns,km/h\n", "h.csv"); }),
             "h.csv:2: header only, no data rows");
 }
@@ -90,36 +90,36 @@ void read_mapped(const std::string& text, const std::string& source) {
 }
 
 TEST(ManeuverCsvErrors, NonNumericCellNamesLineColumnAndName) {
-  const std::string text = std::string(kHeader) + "0, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, abc, 0, 0, 0, 0, 0\n";
+  const std::string text = std::string(kCarsimHeader) + "0, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, abc, 0, 0, 0, 0, 0\n";
   EXPECT_EQ(error_of([&] { read_mapped(text, "n.csv"); }), "n.csv:3:11: not a number: 'abc' (column 'Vy')");
 }
 
 TEST(ManeuverCsvErrors, BadFirstCellOfTheFirstRowIsNotMistakenForAUnitsRow) {
-  const std::string text = std::string(kHeader) + "0s, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, 0, 0, 0, 0, 0, 0\n";
+  const std::string text = std::string(kCarsimHeader) + "0s, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, 0, 0, 0, 0, 0, 0\n";
   EXPECT_EQ(error_of([&] { read_mapped(text, "n.csv"); }), "n.csv:2:1: not a number: '0s' (column 'Time')");
 }
 
 TEST(ManeuverCsvErrors, EmptyCellIsNotANumber) {
-  const std::string text = std::string(kHeader) + "0, 36, , 0, 0, 0, 0, 0\n";
+  const std::string text = std::string(kCarsimHeader) + "0, 36, , 0, 0, 0, 0, 0\n";
   EXPECT_EQ(error_of([&] { read_mapped(text, "n.csv"); }), "n.csv:2:8: not a number: '' (column 'Vy')");
 }
 
 TEST(ManeuverCsvErrors, RaggedRow) {
-  const std::string text = std::string(kHeader) + "0, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, 0, 0\n";
+  const std::string text = std::string(kCarsimHeader) + "0, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, 0, 0\n";
   EXPECT_EQ(error_of([&] { parse_maneuver_csv(text, "r.csv"); }),
             "r.csv:3: ragged row: 4 cells, the header has 8");
 }
 
 TEST(ManeuverCsvErrors, NanAndInfinity) {
   for (const char* bad : {"nan", "inf", "-inf", "NaN"}) {
-    const std::string text = std::string(kHeader) + "0, 36, 0, 0, 0, " + bad + ", 0, 0\n";
+    const std::string text = std::string(kCarsimHeader) + "0, 36, 0, 0, 0, " + bad + ", 0, 0\n";
     EXPECT_EQ(error_of([&] { read_mapped(text, "f.csv"); }),
               std::string("f.csv:2:17: not a finite number: '") + bad + "' (column 'Ay')");
   }
 }
 
 TEST(ManeuverCsvErrors, TimeNotStrictlyIncreasing) {
-  const std::string text = std::string(kHeader) + "0, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, 0, 0, 0, 0, 0, 0\n\n" +
+  const std::string text = std::string(kCarsimHeader) + "0, 36, 0, 0, 0, 0, 0, 0\n0.04, 36, 0, 0, 0, 0, 0, 0\n\n" +
                            "0.04, 36, 0, 0, 0, 0, 0, 0\n";
   EXPECT_EQ(error_of([&] {
               trace_from_table(parse_maneuver_csv(text, "t.csv"), carsim_column_map(), reader_vehicle());

@@ -16,15 +16,11 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
-const std::string kGoodCsv = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
-const std::string kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
 const std::string kRow0 = "0, 80, 0, 0, 0, 0, 0, 0\n";
 const std::string kRow1 = "0.04, 80, 0, 0, 0, 0, 0, 0\n";
 
-std::vector<std::string> run_csv(const std::string& csv) { return {"run", csv, "--vehicle", kVehicle}; }
 std::vector<std::string> replay_args(const ScratchDir& d, const std::string& log) {
-  return {"simulate", "--replay", log, "--vehicle", kVehicle, "-o", (d / "replay.csv").string()};
+  return {"simulate", "--replay", log, "--vehicle", kBigSuvFile, "-o", (d / "replay.csv").string()};
 }
 
 // A small VBOX .vbo log (Latin-1 degree signs, CR-LF) with CarSim's channel names and `rows`; line 26
@@ -163,7 +159,7 @@ const std::vector<BadInput>& catalogue() {
              "run",
              file(d, "unit.csv", kHeader + "s, km/h, km/h, deg/s, g, g, deg, deg\n" + kRow0 + kRow1),
              "--vehicle",
-             kVehicle,
+             kBigSuvFile,
              "--config",
              file(d, "c.json", R"({"columns": {"vx": {"unit": "m/s"}}})")};
        },
@@ -208,7 +204,7 @@ const std::vector<BadInput>& catalogue() {
              "run",
              file(d, "col.vbo", vbo_text({kVboRow0, kVboRow1})),
              "--vehicle",
-             kVehicle,
+             kBigSuvFile,
              "--config",
              file(d, "c.json", R"({"columns": {"yaw_rate": {"column": "Yaw_Rate", "unit": "deg/s"}}})")};
        },
@@ -223,59 +219,59 @@ const std::vector<BadInput>& catalogue() {
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              "run",    kGoodCsv,   "--vehicle",
-             kVehicle, "--config", file(d, "c.json", "{\n  \"seed\": 3,\n  \"sensors\": {,}\n}\n")};
+             kBigSuvFile, "--config", file(d, "c.json", "{\n  \"seed\": 3,\n  \"sensors\": {,}\n}\n")};
        },
        "c\\.json:3:15: invalid JSON: syntax error"},
       {"ConfigZeroBytes",
        [](const ScratchDir& d) {
          return std::vector<std::string>{"run",    kGoodCsv,   "--vehicle",
-                                         kVehicle, "--config", file(d, "c.json", "")};
+                                         kBigSuvFile, "--config", file(d, "c.json", "")};
        },
        "c\\.json:1:1: invalid JSON"},
       {"ConfigMissingFile",
        [](const ScratchDir& d) {
          return std::vector<std::string>{"run",    kGoodCsv,   "--vehicle",
-                                         kVehicle, "--config", (d / "none.json").string()};
+                                         kBigSuvFile, "--config", (d / "none.json").string()};
        },
        "none\\.json: cannot open file"},
       {"ConfigBinaryGarbage",
        [](const ScratchDir& d) {
          return std::vector<std::string>{"run",    kGoodCsv,   "--vehicle",
-                                         kVehicle, "--config", file(d, "bin.json", binary_garbage(512))};
+                                         kBigSuvFile, "--config", file(d, "bin.json", binary_garbage(512))};
        },
        "bin\\.json:[0-9]+:[0-9]+: invalid JSON"},
       {"ConfigUnknownNestedKey",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              "run",    kGoodCsv,   "--vehicle",
-             kVehicle, "--config", file(d, "c.json", R"({"estimators": {"ekf": {"q_scale": 2}}})")};
+             kBigSuvFile, "--config", file(d, "c.json", R"({"estimators": {"ekf": {"q_scale": 2}}})")};
        },
        "c\\.json: key 'estimators\\.ekf\\.q_scale': unknown key"},
       {"ConfigWrongType",
        [](const ScratchDir& d) {
          return std::vector<std::string>{"run",    kGoodCsv,   "--vehicle",
-                                         kVehicle, "--config", file(d, "c.json", R"({"seed": "seven"})")};
+                                         kBigSuvFile, "--config", file(d, "c.json", R"({"seed": "seven"})")};
        },
        "c\\.json: key 'seed': expected an integer, got string"},
       {"ConfigOutOfRange",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              "run",    kGoodCsv,   "--vehicle",
-             kVehicle, "--config", file(d, "c.json", R"({"sensors": {"ay_noise_mps2": -0.1}})")};
+             kBigSuvFile, "--config", file(d, "c.json", R"({"sensors": {"ay_noise_mps2": -0.1}})")};
        },
        "c\\.json: key 'sensors\\.ay_noise_mps2': must be >= 0"},
       {"ConfigNumberTooLarge",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              "run",    kGoodCsv,   "--vehicle",
-             kVehicle, "--config", file(d, "c.json", R"({"metrics": {"settling_time_s": 1e999}})")};
+             kBigSuvFile, "--config", file(d, "c.json", R"({"metrics": {"settling_time_s": 1e999}})")};
        },
        "c\\.json:1:33: number out of range of a double .*: '1e999'"},
       {"ConfigColumnMapBadUnit",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              "run",    kGoodCsv,   "--vehicle",
-             kVehicle, "--config", file(d, "c.json", R"({"columns": {"yaw_rate": {"unit": "m/s"}}})")};
+             kBigSuvFile, "--config", file(d, "c.json", R"({"columns": {"yaw_rate": {"unit": "m/s"}}})")};
        },
        "c\\.json: key 'columns\\.yaw_rate\\.unit': unit 'm/s' does not fit signal 'yaw_rate'"},
       // --- vehicle file (--vehicle) ---
@@ -406,7 +402,7 @@ const std::vector<BadInput>& catalogue() {
        "results\\.json: cannot create the output directory: '.*/f\\.txt' is not a directory"},
       {"IdentifyOutputUnderAFile",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"identify", kGoodCsv, "--vehicle", kVehicle, "-o",
+         return std::vector<std::string>{"identify", kGoodCsv, "--vehicle", kBigSuvFile, "-o",
                                          (fs::path(file(d, "f.txt", "x")) / "v.json").string()};
        },
        "v\\.json: cannot create the output directory: '.*/f\\.txt' is not a directory"},
@@ -430,7 +426,7 @@ const std::vector<BadInput>& catalogue() {
        "no_such_car\\.json: vehicle file not found \\(named by the config, not beside it \\(/.*\\); looked in "
        "the current directory"},
       {"RunFromStandardInputThatIsADevice",
-       [](const ScratchDir&) { return std::vector<std::string>{"run", "-", "--vehicle", kVehicle}; },
+       [](const ScratchDir&) { return std::vector<std::string>{"run", "-", "--vehicle", kBigSuvFile}; },
        "standard input: cannot read file: is a character device, not a regular file"},
       {"FlagManeuverConfigMissingSaysWhereItLooked",
        [](const ScratchDir& d) {
@@ -473,7 +469,7 @@ const std::vector<BadInput>& catalogue() {
              "identify",
              kGoodCsv,
              "--vehicle",
-             kVehicle,
+             kBigSuvFile,
              "-o",
              (d / "fit.json").string(),
              "--config",
@@ -485,14 +481,14 @@ const std::vector<BadInput>& catalogue() {
        [](const ScratchDir& d) {
          // Straight driving: no lateral acceleration at all, so no sample below a fraction of its peak.
          return std::vector<std::string>{"identify",  file(d, "straight.csv", straight_log()),
-                                         "--vehicle", kVehicle,
+                                         "--vehicle", kBigSuvFile,
                                          "-o",        (d / "fit.json").string()};
        },
        "straight\\.csv: identify: no sample in the linear range \\(\\|ay\\| < 0\\.4 x peak 0\\.000 m/s2"},
       {"IdentifyTooFewSamples",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
-             "identify", kGoodCsv, "--vehicle", kVehicle, "-o", (d / "fit.json").string(),
+             "identify", kGoodCsv, "--vehicle", kBigSuvFile, "-o", (d / "fit.json").string(),
              "--from",   "1",      "--to",      "2"};
        },
        "bicycle_sine_0p025\\.csv: identify: [0-9]+ samples in the linear range .*, at least 100 needed "
@@ -503,7 +499,7 @@ const std::vector<BadInput>& catalogue() {
          return std::vector<std::string>{"identify",
                                          file(d, "foreign.csv", foreign_ay_log()),
                                          "--vehicle",
-                                         kVehicle,
+                                         kBigSuvFile,
                                          "-o",
                                          (d / "fit.json").string(),
                                          "--linear-ay-fraction",
@@ -513,7 +509,7 @@ const std::vector<BadInput>& catalogue() {
       {"IdentifyWindowOutsideTheFile",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
-             "identify", kGoodCsv, "--vehicle", kVehicle, "-o", (d / "fit.json").string(),
+             "identify", kGoodCsv, "--vehicle", kBigSuvFile, "-o", (d / "fit.json").string(),
              "--from",   "20",     "--to",      "30"};
        },
        "bicycle_sine_0p025\\.csv: --from/--to: start 20 s is outside the log \\(the log spans 0 s to 8 s\\)"},
@@ -579,7 +575,7 @@ const std::vector<BadInput>& catalogue() {
       {"ReplayOutputOntoTheLog",
        [](const ScratchDir& d) {
          const std::string log = file(d, "log.csv", slurp(kGoodCsv));
-         return std::vector<std::string>{"simulate", "--replay", log, "--vehicle", kVehicle, "-o", log};
+         return std::vector<std::string>{"simulate", "--replay", log, "--vehicle", kBigSuvFile, "-o", log};
        },
        "log\\.csv: is the input file"},
   };
@@ -632,10 +628,10 @@ TEST(WindowsFiles, CrlfAndBomConfigAndVehicleAreAccepted) {
   const ScratchDir dir("windows_json");
   const std::string bom = "\xEF\xBB\xBF";
   std::string vehicle;
-  for (char c : slurp(kVehicle)) vehicle += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  for (char c : slurp(kBigSuvFile)) vehicle += c == '\n' ? std::string("\r\n") : std::string(1, c);
   const std::string v = file(dir, "v.json", bom + vehicle);
   const std::string c = file(dir, "c.json", bom + "{\r\n  \"seed\": 3\r\n}\r\n");
-  const Outcome plain = run_sideslip({"run", kGoodCsv, "--vehicle", kVehicle, "--seed", "3"}, dir.path());
+  const Outcome plain = run_sideslip({"run", kGoodCsv, "--vehicle", kBigSuvFile, "--seed", "3"}, dir.path());
   const Outcome windows = run_sideslip({"run", kGoodCsv, "--vehicle", v, "--config", c}, dir.path());
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(windows.code, 0) << windows.err;

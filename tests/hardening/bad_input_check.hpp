@@ -15,6 +15,13 @@
 
 namespace sideslip::testing {
 
+// The inputs the catalogues vary: the README's first log, the paper's DLC and the CarSim header; a run
+// of a CSV with the default vehicle.
+inline const std::string kGoodCsv = kSineLogFile;
+inline const std::string kDlc = kSourceDir + "/data/maneuvers/dlc_high_mu.csv";
+inline const std::string kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
+inline std::vector<std::string> run_csv(const std::string& csv) { return {"run", csv, "--vehicle", kBigSuvFile}; }
+
 // One catalogue entry: `make` writes its files into the scratch dir and returns the arguments;
 // `location` is a regex the single error line must contain.
 struct BadInput {

@@ -23,9 +23,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const std::string kScripts = kSourceDir + "/tests/hardening/estimator_processes/";
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
-const std::string kLog = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
-const std::string kDlc = kSourceDir + "/data/maneuvers/dlc_high_mu.csv";
 
 // Alive as ps shows it: the pid exists and is not a zombie (an orphan's zombie waits for a reaper that a
 // container's init may never be).
@@ -75,7 +72,7 @@ TEST(EstimatorProcesses, AChildThatNeverReadsIsATimeoutOfTheWriteNotAHang) {
   // T = 0.01 s on the DLC: about 990 step lines of ~110 bytes, more than a 64 KiB pipe holds.
   const std::string c = external_config(d, "never_reads_stdin.sh", d / "pids", 1.0, "\"period_s\": 0.01, ");
   const auto start = Clock::now();
-  const Outcome o = run_sideslip({"run", kDlc, "--vehicle", kVehicle, "--config", c}, d.path());
+  const Outcome o = run_sideslip({"run", kDlc, "--vehicle", kBigSuvFile, "--config", c}, d.path());
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_NE(o.err.find("external estimator 'x': step "), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("the process did not read the sample within timeout_s = 1 s"), std::string::npos)
@@ -89,7 +86,7 @@ TEST(EstimatorProcesses, AHelperHoldingStdoutNeitherBlocksNorIsCalledANonExit) {
   const std::string c = external_config(d, "helper_holds_stdout.sh", d / "pids", 5.0);
   const auto start = Clock::now();
   const Outcome o =
-      run_sideslip({"run", kLog, "--vehicle", kVehicle, "--config", c, "--estimators", "x"}, d.path());
+      run_sideslip({"run", kSineLogFile, "--vehicle", kBigSuvFile, "--config", c, "--estimators", "x"}, d.path());
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(o.err.find("did not exit"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("sideslip: warning: external estimator 'x': the process exited, but a process it "
@@ -105,7 +102,7 @@ TEST(EstimatorProcesses, ASuccessfulRunEndsTheHelpersItsEstimatorStarted) {
   const ScratchDir d("helper_run");
   const std::string c = external_config(d, "helper_in_background.sh", d / "pids", 5.0);
   const Outcome o =
-      run_sideslip({"run", kLog, "--vehicle", kVehicle, "--config", c, "--estimators", "x"}, d.path());
+      run_sideslip({"run", kSineLogFile, "--vehicle", kBigSuvFile, "--config", c, "--estimators", "x"}, d.path());
   EXPECT_EQ(o.code, 0) << o.err;
   expect_no_survivor(d / "pids", 2);
 }
@@ -114,10 +111,10 @@ TEST(EstimatorProcesses, ASuccessfulSweepEndsEveryRunsHelpers) {
   const ScratchDir d("helper_sweep");
   const std::string sweep = file(
       d, "s.json",
-      "{\"seeds\": 3, \"proposed\": \"x\", \"run\": {\"vehicle\": \"" + kVehicle +
+      "{\"seeds\": 3, \"proposed\": \"x\", \"run\": {\"vehicle\": \"" + kBigSuvFile +
           "\", \"estimators\": {\"ids\": [\"x\"], \"external\": {\"x\": {\"command\": [\"sh\", \"" + kScripts +
           "helper_in_background.sh\", \"" + (d / "pids").string() + "\"]}}}}, \"cases\": [{\"name\": \"c\", "
-          "\"file\": \"" + kLog + "\"}]}");
+          "\"file\": \"" + kSineLogFile + "\"}]}");
   const Outcome o = run_sideslip({"sweep", sweep, "--out", (d / "out").string(), "--jobs", "2"}, d.path());
   EXPECT_EQ(o.code, 0) << o.err;
   expect_no_survivor(d / "pids", 6);  // 3 runs × (the shell, its helper)
@@ -130,7 +127,7 @@ TEST(EstimatorProcesses, SigtermAndSigintToTheToolEndTheEstimatorsGroup) {
     const ScratchDir d("signal_" + std::to_string(signal_number));
     const std::string c = external_config(d, "slow_to_answer.sh", d / "pids", 60.0);
     const pid_t tool =
-        spawn_sideslip({"run", kLog, "--vehicle", kVehicle, "--config", c, "--estimators", "x"}, d.path());
+        spawn_sideslip({"run", kSineLogFile, "--vehicle", kBigSuvFile, "--config", c, "--estimators", "x"}, d.path());
     const auto deadline = Clock::now() + std::chrono::seconds(20);
     while (slurp(d / "pids").find("ready") == std::string::npos && Clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -17,9 +17,6 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
-const std::string kGoodCsv = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
-const std::string kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
 
 // `rows` rows at 25 Hz, 80 km/h, a gentle yaw; `hole_after` > 0 removes the samples between that row
 // and 1 s later (a logger drop-out).
@@ -33,9 +30,8 @@ std::string rows_csv(int rows, int hole_after = -1, const std::string& header = 
   return out;
 }
 
-std::vector<std::string> run_csv(const std::string& csv) { return {"run", csv, "--vehicle", kVehicle}; }
 std::vector<std::string> run_with_config(const std::string& csv, const std::string& config) {
-  return {"run", csv, "--vehicle", kVehicle, "--config", config};
+  return {"run", csv, "--vehicle", kBigSuvFile, "--config", config};
 }
 std::vector<std::string> run_with_vehicle(const std::string& vehicle) {
   return {"run", kGoodCsv, "--vehicle", vehicle};
@@ -45,7 +41,7 @@ std::vector<std::string> run_with_vehicle(const std::string& vehicle) {
 // unique in the file, nested ones included).
 std::string replace_value(const std::string& vehicle, const std::string& key, const std::string& value);
 std::string vehicle_with(const std::string& key, const std::string& value) {
-  return replace_value(slurp(kVehicle), key, value);
+  return replace_value(slurp(kBigSuvFile), key, value);
 }
 
 // `vehicle` (text) with the value of its key `key` (a unique name, nested or not) replaced.
@@ -60,7 +56,7 @@ std::vector<std::string> simulate_with_vehicle(const ScratchDir& d, const std::s
           "--vehicle", vehicle};
 }
 
-const std::vector<BadInput>& catalogue() {
+const std::vector<BadInput>& input_classes_catalogue() {
   static const std::vector<BadInput> cases = {
       // --- 1. units rows: every entry of a mapped column is a known unit of its quantity ---
       {"UnitsRowUnknownUnit",
@@ -114,7 +110,7 @@ const std::vector<BadInput>& catalogue() {
          return std::vector<std::string>{
              "sweep",
              file(d, "s.json",
-                  R"({"name": "holes", "run": {"vehicle": ")" + kVehicle +
+                  R"({"name": "holes", "run": {"vehicle": ")" + kBigSuvFile +
                       R"("}, "cases": [{"name": "a", "file": ")" + csv + R"("}]})"),
              "--out", (d / "out").string()};
        },
@@ -286,7 +282,7 @@ const std::vector<BadInput>& catalogue() {
          return std::vector<std::string>{
              "sweep",
              file(d, "s.json",
-                  R"({"name": "patch", "run": {"vehicle": ")" + kVehicle +
+                  R"({"name": "patch", "run": {"vehicle": ")" + kBigSuvFile +
                       R"("}, "cases": [{"name": "a", "simulate": {"maneuver": "dlc", "speed_kmh": 80,
                       "vehicle_simulation_patch": {"tire": {"slip_stiffness_per_load": 1e-300}}}}]})"),
              "--out", (d / "out").string()};
@@ -297,7 +293,7 @@ const std::vector<BadInput>& catalogue() {
          return std::vector<std::string>{
              "sweep",
              file(d, "s.json",
-                  R"({"name": "grid", "run": {"vehicle": ")" + kVehicle +
+                  R"({"name": "grid", "run": {"vehicle": ")" + kBigSuvFile +
                       R"("}, "cases": [{"name": "a", "simulate": {"maneuver": "dlc", "speed_kmh": 80}}],
                       "grid": [{"key": "simulation.tire.friction_load_sensitivity", "values": [-1e300]}]})"),
              "--out", (d / "out").string()};
@@ -323,7 +319,7 @@ const std::vector<BadInput>& catalogue() {
        "c\\.json:1:13: duplicate key 'seed'"},
       {"DuplicateKeyVehicle",
        [](const ScratchDir& d) {
-         std::string v = slurp(kVehicle);
+         std::string v = slurp(kBigSuvFile);
          v.insert(v.find('{') + 1, "\n  \"mass_kg\": 2000,");
          return run_with_vehicle(file(d, "v.json", v));
        },
@@ -342,7 +338,7 @@ const std::vector<BadInput>& catalogue() {
          return std::vector<std::string>{
              "simulate",    "--maneuver", "dlc", "--maneuver-config",      file(d, "m.json", m),
              "--speed-kmh", "80",         "-o",  (d / "sim.csv").string(), "--vehicle",
-             kVehicle};
+             kBigSuvFile};
        },
        "m\\.json:2:16: duplicate key 'name'"},
       {"DuplicateKeyShardFile",
@@ -496,10 +492,10 @@ TEST_P(InputClassesCatalogue, ExitsTwoWithOneLocatedMessageAndNoOutput) {
   expect_one_located_error(GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(Hardening, InputClassesCatalogue, ::testing::ValuesIn(catalogue()),
+INSTANTIATE_TEST_SUITE_P(Hardening, InputClassesCatalogue, ::testing::ValuesIn(input_classes_catalogue()),
                          [](const auto& info) { return info.param.name; });
 
-TEST(InputClassesCatalogue, HasSeveralEntriesPerClass) { EXPECT_GE(catalogue().size(), 60u); }
+TEST(InputClassesCatalogue, HasSeveralEntriesPerClass) { EXPECT_GE(input_classes_catalogue().size(), 60u); }
 
 // Files the reader used to reject (or misread) that carry the same data as the plain file: each gives
 // the plain file's table, byte for byte.
@@ -571,7 +567,7 @@ TEST(AcceptedInputs, SemicolonAndTabTwinsGiveThePlainTable) {
   };
   const fs::path plain_trace = dir / "plain_trace.csv";
   const Outcome plain =
-      run_sideslip({"run", kGoodCsv, "--vehicle", kVehicle, "--trace", plain_trace.string()}, dir.path());
+      run_sideslip({"run", kGoodCsv, "--vehicle", kBigSuvFile, "--trace", plain_trace.string()}, dir.path());
   ASSERT_EQ(plain.code, 0) << plain.err;
   for (const auto& [name, content] : twins) {
     ASSERT_NE(content, plain_text) << name;
@@ -580,7 +576,7 @@ TEST(AcceptedInputs, SemicolonAndTabTwinsGiveThePlainTable) {
     }
     const fs::path trace = dir / (name + ".trace.csv");
     const Outcome o = run_sideslip(
-        {"run", file(dir, name, content), "--vehicle", kVehicle, "--trace", trace.string()}, dir.path());
+        {"run", file(dir, name, content), "--vehicle", kBigSuvFile, "--trace", trace.string()}, dir.path());
     EXPECT_EQ(o.code, 0) << name << ": " << o.err;
     EXPECT_EQ(o.out, plain.out) << name;
     EXPECT_EQ(slurp(trace), slurp(plain_trace)) << name;

@@ -12,10 +12,8 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
-const std::string kDlc = kSourceDir + "/data/maneuvers/dlc_high_mu.csv";
 
-const std::vector<BadInput>& catalogue() {
+const std::vector<BadInput>& messages_catalogue() {
   static const std::vector<BadInput> cases = {
       // "must be <= 18446744073709551615 (got 1000.0)" for a count well inside the bound.
       {"SweepSeedsWrittenWithAnExponent",
@@ -29,14 +27,14 @@ const std::vector<BadInput>& catalogue() {
       {"RunSeedWrittenWithAnExponent",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"seed\": 2.5e1}");
-         return std::vector<std::string>{"run", kDlc, "--vehicle", kVehicle, "--config", c};
+         return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--config", c};
        },
        "c\\.json: key 'seed': expected an integer, got 25\\.0 \\(written with a fraction or exponent: write "
        "25\\)"},
       {"SeedBeyond64BitsStillNamesTheBound",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"seed\": 1e20}");
-         return std::vector<std::string>{"run", kDlc, "--vehicle", kVehicle, "--config", c};
+         return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--config", c};
        },
        "c\\.json: key 'seed': must be <= 18446744073709551615"},
       // "cannot create the output directory: File exists" for a symlink whose target is missing.
@@ -52,18 +50,18 @@ const std::vector<BadInput>& catalogue() {
       {"ConfigWindowEndWithAFromFlag",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"window\": {\"end_s\": 1000}}");
-         return std::vector<std::string>{"run", kDlc, "--vehicle", kVehicle, "--config", c, "--from", "1"};
+         return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--config", c, "--from", "1"};
        },
        "--from and key 'window\\.end_s': end 1000 s is outside the log"},
       {"ConfigWindowStartWithAToFlag",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"window\": {\"start_s\": -5}}");
-         return std::vector<std::string>{"run", kDlc, "--vehicle", kVehicle, "--config", c, "--to", "5"};
+         return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--config", c, "--to", "5"};
        },
        "key 'window\\.start_s' and --to: start -5 s is outside the log"},
       {"FlagsAloneStillNameTheFlags",
        [](const ScratchDir&) {
-         return std::vector<std::string>{"run", kDlc, "--vehicle", kVehicle, "--to", "1000"};
+         return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--to", "1000"};
        },
        "--from/--to: end 1000 s is outside the log"},
   };
@@ -72,7 +70,7 @@ const std::vector<BadInput>& catalogue() {
 
 class MessageCatalogue : public ::testing::TestWithParam<BadInput> {};
 TEST_P(MessageCatalogue, NamesTheCulprit) { expect_one_located_error(GetParam()); }
-INSTANTIATE_TEST_SUITE_P(Issue27, MessageCatalogue, ::testing::ValuesIn(catalogue()),
+INSTANTIATE_TEST_SUITE_P(Issue27, MessageCatalogue, ::testing::ValuesIn(messages_catalogue()),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -16,7 +16,6 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kLog = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 
 // The numeric flags of one command, from its help: lines "  --name TYPE..." (short aliases "-o,--x").
 std::vector<std::string> numeric_flags(const std::string& command, const ScratchDir& d) {
@@ -38,8 +37,8 @@ std::vector<std::string> numeric_flags(const std::string& command, const Scratch
 // Arguments that make the command otherwise valid, as (flag, value) pairs (an empty flag: positional).
 std::vector<std::pair<std::string, std::string>> base_arguments(const std::string& command,
                                                                 const ScratchDir& d) {
-  if (command == "run") return {{"", kLog}};
-  if (command == "identify") return {{"", kLog}, {"-o", (d / "fit.json").string()}};
+  if (command == "run") return {{"", kSineLogFile}};
+  if (command == "identify") return {{"", kSineLogFile}, {"-o", (d / "fit.json").string()}};
   if (command == "simulate")
     return {{"--maneuver", "dlc"}, {"--speed-kmh", "80"}, {"-o", (d / "sim.csv").string()}};
   if (command == "sweep") return {{"", kSourceDir + "/configs/paper.json"}, {"--out", (d / "out").string()}};

@@ -23,12 +23,9 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
-const std::string kGoodCsv = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
-const std::string kDlc = kSourceDir + "/data/maneuvers/dlc_high_mu.csv";
 
 std::vector<std::string> run_with_config(const std::string& config) {
-  return {"run", kGoodCsv, "--vehicle", kVehicle, "--config", config};
+  return {"run", kGoodCsv, "--vehicle", kBigSuvFile, "--config", config};
 }
 
 // A one-case sweep of the shipped DLC log; `extra` is spliced into the top-level object.
@@ -45,13 +42,13 @@ std::string simulated_sweep_json(const std::string& simulate_extra) {
          simulate_extra + "}}]}";
 }
 
-const std::vector<BadInput>& catalogue() {
+const std::vector<BadInput>& output_and_work_catalogue() {
   static const std::vector<BadInput> cases = {
       // --- class 1: output targets ---
       {"TraceOntoTheInput",
        [](const ScratchDir& d) {
          const std::string in = file(d, "in.csv", slurp(kGoodCsv));
-         return std::vector<std::string>{"run", in, "--vehicle", kVehicle, "--trace", in};
+         return std::vector<std::string>{"run", in, "--vehicle", kBigSuvFile, "--trace", in};
        },
        "in\\.csv: is the input file '.*in\\.csv'; an output never overwrites an input"},
       {"TraceThroughASymlinkOntoTheInput",
@@ -59,31 +56,31 @@ const std::vector<BadInput>& catalogue() {
          const std::string in = file(d, "in.csv", slurp(kGoodCsv));
          fs::create_symlink("in.csv", d / "link.csv");
          return std::vector<std::string>{"run",    in,        "--vehicle",
-                                         kVehicle, "--trace", (d / "link.csv").string()};
+                                         kBigSuvFile, "--trace", (d / "link.csv").string()};
        },
        "link\\.csv: is the input file '.*in\\.csv'"},
       {"TraceOntoTheVehicleFile",
        [](const ScratchDir& d) {
-         const std::string v = file(d, "v.json", slurp(kVehicle));
+         const std::string v = file(d, "v.json", slurp(kBigSuvFile));
          return std::vector<std::string>{"run", kGoodCsv, "--vehicle", v, "--trace", v};
        },
        "v\\.json: is the input file"},
       {"TraceOntoTheConfigFile",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"seed\": 3}");
-         return std::vector<std::string>{"run", kGoodCsv, "--vehicle", kVehicle, "--config", c, "--trace", c};
+         return std::vector<std::string>{"run", kGoodCsv, "--vehicle", kBigSuvFile, "--config", c, "--trace", c};
        },
        "c\\.json: is the input file"},
       {"TraceOntoADirectory",
        [](const ScratchDir& d) {
          fs::create_directories(d / "adir");
          return std::vector<std::string>{"run",    kGoodCsv,  "--vehicle",
-                                         kVehicle, "--trace", (d / "adir").string()};
+                                         kBigSuvFile, "--trace", (d / "adir").string()};
        },
        "adir: cannot write file: is a directory"},
       {"SimulateOutputOntoItsVehicle",
        [](const ScratchDir& d) {
-         const std::string v = file(d, "v.json", slurp(kVehicle));
+         const std::string v = file(d, "v.json", slurp(kBigSuvFile));
          return std::vector<std::string>{"simulate", "--maneuver", "dlc", "--speed-kmh", "80", "--vehicle",
                                          v,          "-o",         v};
        },
@@ -99,27 +96,27 @@ const std::vector<BadInput>& catalogue() {
       {"IdentifyOutputOntoTheLog",
        [](const ScratchDir& d) {
          const std::string in = file(d, "in.csv", slurp(kDlc));
-         return std::vector<std::string>{"identify", in, "--vehicle", kVehicle, "-o", in};
+         return std::vector<std::string>{"identify", in, "--vehicle", kBigSuvFile, "-o", in};
        },
        "in\\.csv: is the input file '.*in\\.csv'; an output never overwrites an input"},
       {"IdentifyOutputThroughASymlinkOntoTheLog",
        [](const ScratchDir& d) {
          const std::string in = file(d, "in.csv", slurp(kDlc));
          fs::create_symlink("in.csv", d / "link.json");
-         return std::vector<std::string>{"identify", in, "--vehicle", kVehicle, "-o",
+         return std::vector<std::string>{"identify", in, "--vehicle", kBigSuvFile, "-o",
                                          (d / "link.json").string()};
        },
        "link\\.json: is the input file '.*in\\.csv'"},
       {"IdentifyOutputOntoTheVehicle",
        [](const ScratchDir& d) {
-         const std::string v = file(d, "v.json", slurp(kVehicle));
+         const std::string v = file(d, "v.json", slurp(kBigSuvFile));
          return std::vector<std::string>{"identify", kDlc, "--vehicle", v, "-o", v};
        },
        "v\\.json: is the input file"},
       {"IdentifyOutputOntoTheConfig",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"seed\": 3}");
-         return std::vector<std::string>{"identify", kDlc, "--vehicle", kVehicle, "--config", c, "-o", c};
+         return std::vector<std::string>{"identify", kDlc, "--vehicle", kBigSuvFile, "--config", c, "-o", c};
        },
        "c\\.json: is the input file"},
       {"SweepShardOntoItsConfig",
@@ -144,7 +141,7 @@ const std::vector<BadInput>& catalogue() {
                                     "{\"estimators\": {\"ids\": [\"x\"], \"external\": {\"x\": "
                                     "{\"command\": [\"python3\", \"" +
                                         script + "\"]}}}}");
-         return std::vector<std::string>{"run", kGoodCsv, "--vehicle", kVehicle, "--config", c,
+         return std::vector<std::string>{"run", kGoodCsv, "--vehicle", kBigSuvFile, "--config", c,
                                          "--trace", script};
        },
        "est\\.py: is the input file"},
@@ -156,7 +153,7 @@ const std::vector<BadInput>& catalogue() {
              "{\"estimators\": {\"ids\": [\"x\"], \"period_s\": 0.01, \"external\": {\"x\": {\"command\": "
              "[\"sh\", \"" + kSourceDir + "/tests/hardening/estimator_processes/never_reads_stdin.sh\", \"" +
                  (d / "pids").string() + "\"], \"timeout_s\": 1}}}}");
-         return std::vector<std::string>{"run", kDlc, "--vehicle", kVehicle, "--config", c};
+         return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--config", c};
        },
        "external estimator 'x': step [0-9]+ .*: the process did not read the sample within timeout_s = 1 s"},
       // Issue 27 class 3: the JSON nesting limit on every value walked; numeric flags finite.
@@ -189,7 +186,7 @@ const std::vector<BadInput>& catalogue() {
        "s\\.json: key 'grid\\[0\\]\\.key': more than 64 dotted components"},
       {"IdentifyDerivativeHalfWindowNaN",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"identify", kDlc, "--vehicle", kVehicle, "-o", (d / "fit.json").string(),
+         return std::vector<std::string>{"identify", kDlc, "--vehicle", kBigSuvFile, "-o", (d / "fit.json").string(),
                                          "--derivative-half-window-s", "nan"};
        },
        "--derivative-half-window-s must be a finite number \\(got 'nan'\\)"},
@@ -203,7 +200,7 @@ const std::vector<BadInput>& catalogue() {
          const std::size_t avz = header.find("AVz");
          header.replace(avz, 3, "AVq");
          return std::vector<std::string>{
-             "run", file(d, "in.csv", header + "\n1,2\n" + csv.substr(header_end + 1)), "--vehicle", kVehicle};
+             "run", file(d, "in.csv", header + "\n1,2\n" + csv.substr(header_end + 1)), "--vehicle", kBigSuvFile};
        },
        "in\\.csv: missing required column 'AVz'"},
       // --- class 6: sweep names ---
@@ -356,13 +353,13 @@ const std::vector<BadInput>& catalogue() {
       {"SeedFlagBeyondSixtyFourBits",
        [](const ScratchDir&) {
          return std::vector<std::string>{"run",    kGoodCsv, "--vehicle",
-                                         kVehicle, "--seed", "18446744073709551616"};
+                                         kBigSuvFile, "--seed", "18446744073709551616"};
        },
        "--seed: 18446744073709551616 is beyond 2\\^64 - 1 = 18446744073709551615"},
       {"SeedFlagFarBeyondSixtyFourBits",
        [](const ScratchDir&) {
          return std::vector<std::string>{"run",    kGoodCsv, "--vehicle",
-                                         kVehicle, "--seed", "99999999999999999999999"};
+                                         kBigSuvFile, "--seed", "99999999999999999999999"};
        },
        "--seed: 99999999999999999999999 is beyond 2\\^64 - 1"},
       {"SeedConfigBeyondSixtyFourBits",
@@ -410,7 +407,7 @@ TEST_P(OutputAndWorkCatalogue, ExitsTwoWithOneLocatedMessageAndNoOutput) {
   EXPECT_FALSE(fs::exists(fs::path(kSourceDir).parent_path() / "escape"));
 }
 
-INSTANTIATE_TEST_SUITE_P(Hardening, OutputAndWorkCatalogue, ::testing::ValuesIn(catalogue()),
+INSTANTIATE_TEST_SUITE_P(Hardening, OutputAndWorkCatalogue, ::testing::ValuesIn(output_and_work_catalogue()),
                          [](const auto& info) { return info.param.name; });
 
 // --- class 1: targets that are written through ---
@@ -422,7 +419,7 @@ TEST(OutputTargets, ASymlinkIsFollowedAndItsTargetKeepsItsPermissions) {
   ::chmod(real.c_str(), 0600);
   fs::create_symlink("real.csv", dir / "link.csv");
   const Outcome o = run_sideslip(
-      {"run", kGoodCsv, "--vehicle", kVehicle, "--trace", (dir / "link.csv").string()}, dir.path());
+      {"run", kGoodCsv, "--vehicle", kBigSuvFile, "--trace", (dir / "link.csv").string()}, dir.path());
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(fs::is_symlink(dir / "link.csv"));
   EXPECT_EQ(fs::read_symlink(dir / "link.csv"), "real.csv");
@@ -438,7 +435,7 @@ TEST(OutputTargets, A0600FileIsReplacedKeepingItsMode) {
   write_file(trace, "old\n");
   ::chmod(trace.c_str(), 0600);
   ASSERT_EQ(
-      run_sideslip({"run", kGoodCsv, "--vehicle", kVehicle, "--trace", trace.string()}, dir.path()).code, 0);
+      run_sideslip({"run", kGoodCsv, "--vehicle", kBigSuvFile, "--trace", trace.string()}, dir.path()).code, 0);
   struct stat st {};
   ASSERT_EQ(::stat(trace.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 07777, 0600u);
@@ -450,7 +447,7 @@ TEST(OutputTargets, AFifoIsStreamedNotReplaced) {
   const fs::path fifo = dir / "trace.fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   const pid_t pid =
-      spawn_sideslip({"run", kGoodCsv, "--vehicle", kVehicle, "--trace", fifo.string()}, dir.path());
+      spawn_sideslip({"run", kGoodCsv, "--vehicle", kBigSuvFile, "--trace", fifo.string()}, dir.path());
   const std::string streamed = slurp(fifo);  // opens the reading end, reads to the writer's close
   const Outcome o = wait_for_sideslip(pid, dir.path());
   EXPECT_EQ(o.code, 0) << o.err;
@@ -460,7 +457,7 @@ TEST(OutputTargets, AFifoIsStreamedNotReplaced) {
   EXPECT_TRUE(streamed.starts_with("# sideslip "));
   const fs::path file_trace = dir / "trace.csv";
   ASSERT_EQ(
-      run_sideslip({"run", kGoodCsv, "--vehicle", kVehicle, "--trace", file_trace.string()}, dir.path()).code,
+      run_sideslip({"run", kGoodCsv, "--vehicle", kBigSuvFile, "--trace", file_trace.string()}, dir.path()).code,
       0);
   EXPECT_EQ(streamed, slurp(file_trace));
 }
@@ -468,7 +465,7 @@ TEST(OutputTargets, AFifoIsStreamedNotReplaced) {
 TEST(OutputTargets, ACharacterDeviceStaysOne) {
   const ScratchDir dir("target_devnull");
   for (const std::string& args : {std::string("simulate --maneuver dlc --speed-kmh 80 -o /dev/null"),
-                                  "run '" + kGoodCsv + "' --vehicle '" + kVehicle + "' --trace /dev/null"}) {
+                                  "run '" + kGoodCsv + "' --vehicle '" + kBigSuvFile + "' --trace /dev/null"}) {
     const Outcome o = run_sideslip_shell(args, dir.path(), kSourceDir);
     EXPECT_EQ(o.code, 0) << args << "\n" << o.err;
     struct stat st {};
@@ -488,7 +485,7 @@ TEST(OutputTargets, ABlockDeviceIsRefused) {
   }
   if (device.empty()) GTEST_SKIP() << "no block device in /dev";
   const ScratchDir dir("target_block");
-  const Outcome o = run_sideslip({"run", kGoodCsv, "--vehicle", kVehicle, "--trace", device}, dir.path());
+  const Outcome o = run_sideslip({"run", kGoodCsv, "--vehicle", kBigSuvFile, "--trace", device}, dir.path());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find(device + ": refusing to write output to a block device"), std::string::npos) << o.err;
 }
@@ -499,7 +496,7 @@ TEST(StandardStreams, AFullOrClosedStdoutIsAnErrorForEveryFormat) {
   const ScratchDir dir("stdout_full");
   for (const std::string format : {"table", "csv", "json"}) {
     for (const std::string redirect : {">/dev/full", ">&-"}) {
-      const std::string command = "'" + kExe + "' run '" + kGoodCsv + "' --vehicle '" + kVehicle +
+      const std::string command = "'" + kExe + "' run '" + kGoodCsv + "' --vehicle '" + kBigSuvFile +
                                   "' --format " + format + " " + redirect + " 2>'" + (dir / "err").string() +
                                   "'";
       const int status = std::system(command.c_str());
@@ -528,11 +525,11 @@ TEST(StandardStreams, AClosedOrFullStderrNeverAbortsAndKeepsTheExitCode) {
   };
   const std::vector<Case> cases = {
       {"run /nonexistent.csv", 2},
-      {"run '" + kGoodCsv + "' --vehicle '" + kVehicle + "' --bogus", 2},
+      {"run '" + kGoodCsv + "' --vehicle '" + kBigSuvFile + "' --bogus", 2},
       {"sweep /nonexistent.json", 2},
       {"simulate --maneuver dlc --speed-kmh 80 -o '" + kGoodCsv + "/x.csv'", 2},  // a file in the way
       {"merge /nonexistent_dir", 2},
-      {"run '" + kGoodCsv + "' --vehicle '" + kVehicle + "'",
+      {"run '" + kGoodCsv + "' --vehicle '" + kBigSuvFile + "'",
        0},  // the info line on stderr is lost, not fatal
       {"simulate --maneuver dlc --speed-kmh 80 -o '" + (dir / "sim.csv").string() + "'", 0},
   };
@@ -615,7 +612,7 @@ TEST(Temporaries, ADeathBetweenLinkAndRenameLeavesANamedTemporaryTheNextRunRemov
   const ScratchDir dir("temporary_after_link");
   const fs::path trace = dir / "trace.csv";
   write_file(trace, "older\n");
-  const std::vector<std::string> args = {"run", kGoodCsv, "--vehicle", kVehicle, "--trace", trace.string()};
+  const std::vector<std::string> args = {"run", kGoodCsv, "--vehicle", kBigSuvFile, "--trace", trace.string()};
   pid_t killed_pid = 0;
   {
     const FaultPoint fault("after-link");

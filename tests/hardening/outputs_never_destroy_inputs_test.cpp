@@ -19,8 +19,6 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
-const std::string kLog = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 
 // The inputs of one invocation, copied into the scratch dir under these names.
 struct Inputs {
@@ -29,8 +27,8 @@ struct Inputs {
 
 Inputs make_inputs(const ScratchDir& d) {
   Inputs in;
-  in.log = file(d, "log.csv", slurp(kLog));
-  in.vehicle = file(d, "vehicle.json", slurp(kVehicle));
+  in.log = file(d, "log.csv", slurp(kSineLogFile));
+  in.vehicle = file(d, "vehicle.json", slurp(kBigSuvFile));
   in.config = file(d, "config.json", "{\"seed\": 3}");
   in.sweep = file(d, "sweep.json",
                   "{\"seeds\": 1, \"proposed\": \"fw\", \"run\": {\"vehicle\": \"" + in.vehicle +
@@ -194,7 +192,7 @@ TEST(OutputsNeverDestroyInputs, StandardOutputOntoAnInputIsRefusedByEveryCommand
 // pipe it streams the same bytes.
 TEST(OutputsNeverDestroyInputs, TraceToDevStdoutKeepsTheResultsInARedirectedFileAndAPipe) {
   const ScratchDir d("trace_dev_stdout");
-  const std::string base = "'" + kExe + "' run '" + kLog + "' --vehicle '" + kVehicle + "' --format csv";
+  const std::string base = "'" + kExe + "' run '" + kSineLogFile + "' --vehicle '" + kBigSuvFile + "' --format csv";
   ASSERT_EQ(std::system((base + " --trace '" + (d / "trace.csv").string() + "' >'" +
                          (d / "results.csv").string() + "' 2>/dev/null")
                             .c_str()),

@@ -18,7 +18,6 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
 // A units row: s, km/h, km/h, deg, deg/s, g, g, deg, deg, deg, rpm × 4.
 const std::string kWithUnits = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 // No units row (CarSim's default units: km/h, deg, deg/s, g, rpm).
@@ -86,33 +85,33 @@ const std::vector<Contradiction>& contradictions() {
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"Vx", "Vy"}, 1.0 / 3.6)), "--vehicle",
-             kVehicle};
+             kBigSuvFile};
        },
        "", "Vx looks like m/s labelled km/h: the wheel speeds agree with Vx × 3\\.6"},
       {"YawRateInRadPerSecondUnderDegPerSecond",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"AVz"}, kRadPerDeg)), "--vehicle",
-             kVehicle};
+             kBigSuvFile};
        },
        "", "ay against r·vx: .*the yaw rate looks like rad/s labelled deg/s"},
       {"AccelerationsInMps2UnderG",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              file(d, "log.csv", scaled_columns(slurp(kWithUnits), {"Ax", "Ay"}, 9.80665)), "--vehicle",
-             kVehicle};
+             kBigSuvFile};
        },
        "", "ay against r·vx: .*ay looks like m/s² labelled g"},
       {"SteerInRadWithoutAUnitsRow",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              file(d, "log.csv", scaled_columns(slurp(kNoUnits), {"Steer_L1", "Steer_R1"}, kRadPerDeg)),
-             "--vehicle", kVehicle};
+             "--vehicle", kBigSuvFile};
        },
        "", "steer against r·L/vx in mild driving: .*the steer looks like rad read as deg"},
       {"WheelRadius3p8TimesTheLogs",
        [](const ScratchDir& d) {
-         std::string v = slurp(kVehicle);
+         std::string v = slurp(kBigSuvFile);
          const std::size_t at = v.find("\"wheel_radius_m\"");
          const std::size_t colon = v.find(':', at), end = v.find_first_of(",}\n", colon);
          const double radius = std::stod(v.substr(colon + 1, end - colon - 1));
@@ -122,18 +121,18 @@ const std::vector<Contradiction>& contradictions() {
        "", "wheel_radius_m \\([0-9.]+ m\\) looks 3\\.8× too large for this log's wheels"},
       {"AxAndAyMappedToOneColumn",
        [](const ScratchDir&) {
-         return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle};
+         return std::vector<std::string>{kWithUnits, "--vehicle", kBigSuvFile};
        },
        "\"columns\": {\"ax\": {\"column\": \"Ay\"}}", "ax and ay hold the same values at every sample"},
       {"LatencyOf40Seconds",
        [](const ScratchDir&) {
-         return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle};
+         return std::vector<std::string>{kWithUnits, "--vehicle", kBigSuvFile};
        },
        "\"sensors\": {\"yaw_rate_latency_s\": 40}",
        "key 'sensors\\.yaw_rate_latency_s': 40 s .*40 ms is 0\\.04 s"},
       {"JitterOf2Seconds",
        [](const ScratchDir&) {
-         return std::vector<std::string>{kWithUnits, "--vehicle", kVehicle};
+         return std::vector<std::string>{kWithUnits, "--vehicle", kBigSuvFile};
        },
        "\"sensors\": {\"sample_time_jitter_s\": 2}", "key 'sensors\\.sample_time_jitter_s': 2 s"},
   };
@@ -183,7 +182,7 @@ const std::vector<BadInput>& absurd_values() {
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              "run", file(d, "log.csv", set_columns(slurp(kWithUnits), {"Beta"}, "1e308", 100)), "--vehicle",
-             kVehicle};
+             kBigSuvFile};
        },
        "log\\.csv:103: beta \\(column 'Beta'\\) is 1e\\+308 deg: a sideslip angle lies within ±180 deg"},
       {"RecordedEstimateBeyond180Deg",
@@ -193,7 +192,7 @@ const std::vector<BadInput>& absurd_values() {
          const std::string c = file(d, "c.json",
                                     "{\"estimators\": {\"ids\": [\"rec\"], \"recorded\": {\"rec\": "
                                     "{\"column\": \"Steer_SW\", \"unit\": \"deg\"}}}}");
-         return std::vector<std::string>{"run", file(d, "log.csv", csv), "--vehicle", kVehicle, "--config",
+         return std::vector<std::string>{"run", file(d, "log.csv", csv), "--vehicle", kBigSuvFile, "--config",
                                          c};
        },
        "log\\.csv:53: estimators\\.recorded\\.rec \\(column 'Steer_SW'\\) is 400 deg"},
@@ -205,14 +204,14 @@ const std::vector<BadInput>& absurd_values() {
                                     "{\"estimators\": {\"ids\": [\"x\"], \"external\": {\"x\": "
                                     "{\"command\": [\"" +
                                         script + "\"]}}}}");
-         return std::vector<std::string>{"run", kWithUnits, "--vehicle", kVehicle, "--config", c};
+         return std::vector<std::string>{"run", kWithUnits, "--vehicle", kBigSuvFile, "--config", c};
        },
        "beta_rad 1e\\+300 is not a sideslip angle"},
       {"EveryStepBelowTheMinimumSpeed",
        [](const ScratchDir& d) {
          const std::string csv = set_columns(
              slurp(kWithUnits), {"Vx", "Vy", "Beta", "AVy_L1", "AVy_R1", "AVy_L2", "AVy_R2"}, "0");
-         return std::vector<std::string>{"run",     file(d, "log.csv", csv),   "--vehicle", kVehicle,
+         return std::vector<std::string>{"run",     file(d, "log.csv", csv),   "--vehicle", kBigSuvFile,
                                          "--trace", (d / "trace.csv").string()};
        },
        "log\\.csv: no valid step to score: every scored step of every estimator was a fault \\(0 of 201\\) "
@@ -241,7 +240,7 @@ INSTANTIATE_TEST_SUITE_P(Issue27, AbsurdValue, ::testing::ValuesIn(absurd_values
 TEST(SelfContradictingLog, TheShippedLogsRunWithoutAWarning) {
   for (const std::string& log : {kWithUnits, kNoUnits}) {
     const ScratchDir dir("shipped");
-    const Outcome o = run_sideslip(with_config({log, "--vehicle", kVehicle}, dir, "", true), dir.path());
+    const Outcome o = run_sideslip(with_config({log, "--vehicle", kBigSuvFile}, dir, "", true), dir.path());
     EXPECT_EQ(o.code, 0) << o.err;
     EXPECT_EQ(o.err.find("warning"), std::string::npos) << o.err;
   }

@@ -16,14 +16,12 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
-const std::string kLog = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 
 std::string sweep_config(const ScratchDir& d, const std::string& case_name = "c") {
   const nlohmann::json j = {{"seeds", 2},
                             {"proposed", "fw"},
-                            {"run", {{"vehicle", kVehicle}, {"estimators", {{"ids", {"aoki", "fw"}}}}}},
-                            {"cases", {{{"name", case_name}, {"file", kLog}}}}};
+                            {"run", {{"vehicle", kBigSuvFile}, {"estimators", {{"ids", {"aoki", "fw"}}}}}},
+                            {"cases", {{{"name", case_name}, {"file", kSineLogFile}}}}};
   return file(d, "s.json", j.dump());
 }
 
@@ -85,10 +83,10 @@ TEST(SweepIntegrity, MergeRefusesImpossibleRecords) {
 // merge (they used to mix into one table), and the shards of one version do.
 TEST(SweepIntegrity, MergeRefusesShardsOfTwoVersionsOfAnInput) {
   const ScratchDir d("merge_versions");
-  const std::string log = file(d, "log.csv", slurp(kLog));
+  const std::string log = file(d, "log.csv", slurp(kSineLogFile));
   const nlohmann::json j = {{"seeds", 2},
                             {"proposed", "fw"},
-                            {"run", {{"vehicle", kVehicle}, {"estimators", {{"ids", {"aoki", "fw"}}}}}},
+                            {"run", {{"vehicle", kBigSuvFile}, {"estimators", {{"ids", {"aoki", "fw"}}}}}},
                             {"cases", {{{"name", "c"}, {"file", log}}}}};
   const std::string config = file(d, "s.json", j.dump());
   const auto shard = [&](const std::string& k) {

@@ -12,14 +12,14 @@ namespace {
 
 constexpr double kRadius_m = 0.38;
 
-VehicleParams vehicle() {
+VehicleParams model_vehicle() {
   VehicleParams v;
   v.wheel_radius_m = kRadius_m;
   return v;
 }
 
 // A constant-speed cornering truth; wheels optional (rolling without slip: ω = vx / r_w).
-Trace truth(std::size_t n, bool wheels) {
+Trace wheel_truth(std::size_t n, bool wheels) {
   Trace t;
   t.source = "truth";
   for (std::size_t k = 0; k < n; ++k) {
@@ -53,8 +53,8 @@ Moments error_moments(const Trace& t, const std::vector<Measurement>& m, F error
 }
 
 TEST(SensorModel, NonePassesTheSignalsAsTheyAre) {
-  const Trace t = truth(50, false);
-  const auto m = make_measurements(t, no_noise_sensor_settings(), vehicle(), 1, 0);
+  const Trace t = wheel_truth(50, false);
+  const auto m = make_measurements(t, no_noise_sensor_settings(), model_vehicle(), 1, 0);
   ASSERT_EQ(m.size(), 50u);
   for (std::size_t k = 0; k < m.size(); ++k) {
     EXPECT_EQ(m[k].time_s, t.time_s[k]);
@@ -69,8 +69,8 @@ TEST(SensorModel, NonePassesTheSignalsAsTheyAre) {
 TEST(SensorModel, PaperNoiseHasTheStatedSigmaAndNoBias) {
   // n = 40000: the sample σ is within 5 σ/sqrt(2n) = 1.8 % of σ, the mean within 5 σ/sqrt(n).
   const std::size_t n = 40000;
-  const Trace t = truth(n, false);
-  const auto m = make_measurements(t, paper_sensor_settings(), vehicle(), 1, 0);
+  const Trace t = wheel_truth(n, false);
+  const auto m = make_measurements(t, paper_sensor_settings(), model_vehicle(), 1, 0);
   const double tol = 5.0 / std::sqrt(2.0 * n), mean_tol = 5.0 / std::sqrt(double(n));
   const auto yaw = error_moments(t, m, [](const Trace& t, const Measurement& m, std::size_t k) {
     return m.yaw_rate_rad_s - t.yaw_rate_rad_s[k];
@@ -99,8 +99,8 @@ TEST(SensorModel, BiasIsConstantAndAdds) {
   s.ay_bias_mps2 = -0.2;
   s.steer_bias_rad = 0.003;
   s.speed_bias_mps = 0.5;
-  const Trace t = truth(20, false);
-  const auto m = make_measurements(t, s, vehicle(), 1, 0);
+  const Trace t = wheel_truth(20, false);
+  const auto m = make_measurements(t, s, model_vehicle(), 1, 0);
   for (std::size_t k = 0; k < m.size(); ++k) {
     EXPECT_DOUBLE_EQ(m[k].yaw_rate_rad_s, t.yaw_rate_rad_s[k] + 0.01);
     EXPECT_DOUBLE_EQ(m[k].ay_mps2, t.ay_mps2[k] - 0.2);
@@ -114,8 +114,8 @@ TEST(SensorModel, WheelSpeedIsOmegaTimesScaledRadius) {
   SensorSettings s = no_noise_sensor_settings();
   s.speed_source = SpeedSource::kWheels;
   s.wheel_radius_scale = 1.02;
-  Trace t = truth(30, true);
-  const auto m = make_measurements(t, s, vehicle(), 1, 0);
+  Trace t = wheel_truth(30, true);
+  const auto m = make_measurements(t, s, model_vehicle(), 1, 0);
   for (std::size_t k = 0; k < m.size(); ++k) EXPECT_NEAR(m[k].speed_mps, 1.02 * t.vx_mps[k], 1e-12);
   // Axle choice: spin the front wheels 10 % faster (slip); rear-axle speed ignores them.
   for (std::size_t w : {kFrontLeft, kFrontRight}) {
@@ -123,38 +123,38 @@ TEST(SensorModel, WheelSpeedIsOmegaTimesScaledRadius) {
   }
   s.wheel_radius_scale = 1.0;
   s.wheel_axle = WheelAxle::kRear;
-  const auto rear = make_measurements(t, s, vehicle(), 1, 0);
+  const auto rear = make_measurements(t, s, model_vehicle(), 1, 0);
   s.wheel_axle = WheelAxle::kBoth;
-  const auto both = make_measurements(t, s, vehicle(), 1, 0);
+  const auto both = make_measurements(t, s, model_vehicle(), 1, 0);
   for (std::size_t k = 0; k < m.size(); ++k) {
     EXPECT_NEAR(rear[k].speed_mps, t.vx_mps[k], 1e-12);
     EXPECT_NEAR(both[k].speed_mps, 1.05 * t.vx_mps[k], 1e-12);
   }
   // Linear wheel speeds (km/h logs, already m/s in the Trace) are used as they are.
-  Trace linear = truth(5, false);
+  Trace linear = wheel_truth(5, false);
   for (auto& w : linear.wheel_speed_mps) w = linear.vx_mps;
   s.wheel_axle = WheelAxle::kFront;
-  const auto lm = make_measurements(linear, s, vehicle(), 1, 0);
+  const auto lm = make_measurements(linear, s, model_vehicle(), 1, 0);
   EXPECT_DOUBLE_EQ(lm[3].speed_mps, linear.vx_mps[3]);
   EXPECT_EQ(resolve_speed_source(linear, paper_sensor_settings()), SpeedSource::kWheels);
-  EXPECT_EQ(resolve_speed_source(truth(5, false), paper_sensor_settings()), SpeedSource::kTrueVx);
+  EXPECT_EQ(resolve_speed_source(wheel_truth(5, false), paper_sensor_settings()), SpeedSource::kTrueVx);
 }
 
 TEST(SensorModel, WheelsRequestedButAbsentIsAnInputError) {
   SensorSettings s = paper_sensor_settings();
   s.speed_source = SpeedSource::kWheels;
-  EXPECT_THROW(make_measurements(truth(5, false), s, vehicle(), 1, 0), InputError);
+  EXPECT_THROW(make_measurements(wheel_truth(5, false), s, model_vehicle(), 1, 0), InputError);
 }
 
 TEST(SensorModel, StreamsAreDeterministicSeparateAndPinned) {
-  const Trace t = truth(100, false);
-  const auto a = make_measurements(t, paper_sensor_settings(), vehicle(), 1, 0);
-  const auto b = make_measurements(t, paper_sensor_settings(), vehicle(), 1, 0);
-  const auto other_run = make_measurements(t, paper_sensor_settings(), vehicle(), 1, 1);
+  const Trace t = wheel_truth(100, false);
+  const auto a = make_measurements(t, paper_sensor_settings(), model_vehicle(), 1, 0);
+  const auto b = make_measurements(t, paper_sensor_settings(), model_vehicle(), 1, 0);
+  const auto other_run = make_measurements(t, paper_sensor_settings(), model_vehicle(), 1, 1);
   // Turning off the ax noise must not shift any other signal's stream.
   SensorSettings quiet_ax = paper_sensor_settings();
   quiet_ax.ax_noise_mps2 = 0.0;
-  const auto c = make_measurements(t, quiet_ax, vehicle(), 1, 0);
+  const auto c = make_measurements(t, quiet_ax, model_vehicle(), 1, 0);
   for (std::size_t k = 0; k < t.size(); ++k) {
     EXPECT_EQ(a[k].yaw_rate_rad_s, b[k].yaw_rate_rad_s);
     EXPECT_EQ(a[k].ay_mps2, b[k].ay_mps2);

@@ -211,7 +211,7 @@ std::string read(const std::string& p) {
   return s.str();
 }
 
-int run_cli(const std::string& args) {
+int run_simulate(const std::string& args) {
   const std::string command =
       fmt::format("cd '{}' && '{}' simulate {} >/dev/null 2>&1", SIDESLIP_SOURCE_DIR, SIDESLIP_EXE, args);
   const int status = std::system(command.c_str());
@@ -224,13 +224,13 @@ TEST(FrictionStiffness, CommandLineFlag) {
                     zero = (tmp / "sideslip_sfe_zero.csv").string(),
                     one = (tmp / "sideslip_sfe_one.csv").string();
   const std::string base = "--maneuver sine_steer --mu low --speed-kmh 50";
-  ASSERT_EQ(run_cli(fmt::format("{} -o '{}'", base, plain)), 0);
-  ASSERT_EQ(run_cli(fmt::format("{} --stiffness-friction-exponent 0 -o '{}'", base, zero)), 0);
-  ASSERT_EQ(run_cli(fmt::format("{} --stiffness-friction-exponent 1 -o '{}'", base, one)), 0);
+  ASSERT_EQ(run_simulate(fmt::format("{} -o '{}'", base, plain)), 0);
+  ASSERT_EQ(run_simulate(fmt::format("{} --stiffness-friction-exponent 0 -o '{}'", base, zero)), 0);
+  ASSERT_EQ(run_simulate(fmt::format("{} --stiffness-friction-exponent 1 -o '{}'", base, one)), 0);
   EXPECT_EQ(read(plain), read(zero));
   EXPECT_NE(read(plain), read(one));
-  EXPECT_EQ(run_cli(fmt::format("{} --stiffness-friction-exponent 1.2 -o '{}'", base, one)), 2);
-  EXPECT_EQ(run_cli(fmt::format("{} --stiffness-friction-exponent x -o '{}'", base, one)), 2);
+  EXPECT_EQ(run_simulate(fmt::format("{} --stiffness-friction-exponent 1.2 -o '{}'", base, one)), 2);
+  EXPECT_EQ(run_simulate(fmt::format("{} --stiffness-friction-exponent x -o '{}'", base, one)), 2);
   for (const auto& f : {plain, zero, one}) std::filesystem::remove(f);
 }
 

@@ -20,7 +20,7 @@ using testing::big_suv;
 using testing::column;
 using testing::options_at;
 using testing::shipped_maneuver;
-constexpr double kG = units::kStandardGravity_mps2;
+constexpr double kGravity_mps2 = units::kStandardGravity_mps2;
 
 TEST(BankSection, AngleRampsUpHoldsAndRampsDown) {
   BankSection b{100.0, 300.0, units::deg_to_rad(4.0), 20.0};
@@ -59,18 +59,18 @@ TEST(BankedRoad, WheelLoadsSumToTheNormalWeightAndShiftToTheLowSide) {
   VehicleInputs u;
   u.road_mu = {0.85, 0.85, 0.85, 0.85};
   u.road_bank_rad = units::deg_to_rad(6.0);
-  x[kAyLagged] = kG * std::sin(u.road_bank_rad);  // the specific force a held line needs
+  x[kAyLagged] = kGravity_mps2 * std::sin(u.road_bank_rad);  // the specific force a held line needs
   x[kRoll] = 0.01;
   VehicleOutputs out;
   model.evaluate(x, u, out);
   const double sum = std::accumulate(out.load_n.begin(), out.load_n.end(), 0.0);
-  EXPECT_NEAR(sum, v.nominal.mass_kg * kG * std::cos(u.road_bank_rad), 1e-9 * sum);
+  EXPECT_NEAR(sum, v.nominal.mass_kg * kGravity_mps2 * std::cos(u.road_bank_rad), 1e-9 * sum);
   EXPECT_GT(out.load_n[kFrontRight], out.load_n[kFrontLeft]);
   EXPECT_GT(out.load_n[kRearRight], out.load_n[kRearLeft]);
   // With no tire forces (straight, no slip) the body accelerates down the slope: ay = −g sin θb.
   VehicleState y = model.straight_running_state(20.0);
   model.evaluate(y, u, out);
-  EXPECT_NEAR(out.ay_mps2 - out.specific_force_y_mps2, -kG * std::sin(u.road_bank_rad), 1e-12);
+  EXPECT_NEAR(out.ay_mps2 - out.specific_force_y_mps2, -kGravity_mps2 * std::sin(u.road_bank_rad), 1e-12);
 }
 
 // Open loop, wheel straight: the vehicle drifts to the low (right) side, and the accelerometer reads the
@@ -105,7 +105,7 @@ TEST(BankedRoad, AccelerometerSeesTheBankAndTheKinematicAyDoesNot) {
   // Fixed point of the roll equation with f_y = g sin θb: Kφ φ = ms h' (g sin θb cos φ + g cos θb sin φ).
   double roll_expected = 0.0;
   for (int i = 0; i < 50; ++i) {
-    roll_expected = v.sprung_mass_kg * arm * kG * std::sin(bank + roll_expected) / k_roll;
+    roll_expected = v.sprung_mass_kg * arm * kGravity_mps2 * std::sin(bank + roll_expected) / k_roll;
   }
   std::size_t checked = 0;
   double worst = 0.0, roll_on_bank_deg = 0.0;

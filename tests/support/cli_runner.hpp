@@ -31,6 +31,9 @@ namespace fs = std::filesystem;
 
 inline const std::string kExe = SIDESLIP_EXE;
 inline const std::string kSourceDir = SIDESLIP_SOURCE_DIR;
+// The shipped files most end-to-end tests run on: the default vehicle and the README's first log.
+inline const std::string kBigSuvFile = kSourceDir + "/configs/vehicles/big_suv.json";
+inline const std::string kSineLogFile = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 
 struct Outcome {
   int code = -1;          // exit code; -1 when killed by a signal
