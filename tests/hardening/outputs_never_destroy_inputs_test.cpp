@@ -19,8 +19,6 @@
 namespace sideslip::testing {
 namespace {
 
-const std::string kVehicle = kSourceDir + "/configs/vehicles/big_suv.json";
-const std::string kLog = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 
 // The inputs of one invocation, copied into the scratch dir under these names.
 struct Inputs {
@@ -29,8 +27,8 @@ struct Inputs {
 
 Inputs make_inputs(const ScratchDir& d) {
   Inputs in;
-  in.log = file(d, "log.csv", slurp(kLog));
-  in.vehicle = file(d, "vehicle.json", slurp(kVehicle));
+  in.log = file(d, "log.csv", slurp(kSineLogFile));
+  in.vehicle = file(d, "vehicle.json", slurp(kBigSuvFile));
   in.config = file(d, "config.json", "{\"seed\": 3}");
   in.sweep = file(d, "sweep.json",
                   "{\"seeds\": 1, \"proposed\": \"fw\", \"run\": {\"vehicle\": \"" + in.vehicle +
@@ -176,8 +174,8 @@ TEST(OutputsNeverDestroyInputs, StandardOutputOntoAnInputIsRefusedByEveryCommand
   for (const auto& [args, input] : commands) {
     const std::string before = slurp(input);
     // simulate's maneuver file is a shipped one: found through the data directory from any cwd.
-    const std::string command = "SIDESLIP_DATA_DIR='" SIDESLIP_SOURCE_DIR "' '" + kExe + "' " + args + " >>'" +
-                                input + "' 2>'" + (d / "err").string() + "'";
+    const std::string command = "SIDESLIP_DATA_DIR='" + std::string(SIDESLIP_SOURCE_DIR) + "' '" + kExe + "' " + args +
+                                " >>'" + input + "' 2>'" + (d / "err").string() + "'";
     const int status = std::system(command.c_str());
     ASSERT_TRUE(WIFEXITED(status)) << args;
     EXPECT_EQ(WEXITSTATUS(status), 2) << args << "\n" << slurp(d / "err");
@@ -194,7 +192,7 @@ TEST(OutputsNeverDestroyInputs, StandardOutputOntoAnInputIsRefusedByEveryCommand
 // pipe it streams the same bytes.
 TEST(OutputsNeverDestroyInputs, TraceToDevStdoutKeepsTheResultsInARedirectedFileAndAPipe) {
   const ScratchDir d("trace_dev_stdout");
-  const std::string base = "'" + kExe + "' run '" + kLog + "' --vehicle '" + kVehicle + "' --format csv";
+  const std::string base = "'" + kExe + "' run '" + kSineLogFile + "' --vehicle '" + kBigSuvFile + "' --format csv";
   ASSERT_EQ(std::system((base + " --trace '" + (d / "trace.csv").string() + "' >'" +
                          (d / "results.csv").string() + "' 2>/dev/null")
                             .c_str()),
