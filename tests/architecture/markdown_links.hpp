@@ -253,11 +253,12 @@ inline std::vector<MarkdownLink> markdown_links(const std::vector<std::string>& 
   std::vector<MarkdownLink> links;
   for (const auto& [number, raw] : detail::prose_lines(lines)) {
     const std::string line = detail::without_code_spans(raw);
+    const int line_number = number;  // a copy: clang 14 cannot capture a structured binding
     const auto add = [&](std::string target) {
       if (target.size() >= 2 && target.front() == '<' && target.back() == '>') {
         target = target.substr(1, target.size() - 2);
       }
-      links.push_back({number, target});
+      links.push_back({line_number, target});
     };
     std::smatch m;
     if (std::regex_search(line, m, definition)) add(m[1].str());
