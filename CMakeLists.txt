@@ -12,7 +12,7 @@ endif()
 option(SIDESLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SIDESLIP_BUILD_TESTS "Build the test suite" ON)
 option(SIDESLIP_BUILD_BENCH "Build the Google Benchmark suite" ON)
-option(SIDESLIP_UNITY_TESTS "Compile each test folder as one translation unit (OFF: one per file)" ON)
+option(SIDESLIP_UNITY "Compile the CLI and each test folder as one translation unit each (OFF: one per file)" ON)
 option(SIDESLIP_FUZZ "Build with clang, ASan + UBSan and fuzzer coverage: the sanitizer suite and the libFuzzer targets" OFF)
 
 # Everything comes from the system (Debian packages): nothing is downloaded.
@@ -71,6 +71,10 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/formats/data_files.cpp PRO
 
 file(GLOB SIDESLIP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sideslip ${SIDESLIP_CLI_SOURCES})
+# Unity build (SIDESLIP_UNITY): the CLI's files share CLI11, fmt and JSON, whose templates then compile
+# once (16 files: 20 s of compiler time against 115 s at -O3); a name in one file's anonymous namespace
+# must differ from every other file's of src/cli/.
+set_target_properties(sideslip PROPERTIES UNITY_BUILD ${SIDESLIP_UNITY} UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(sideslip PRIVATE sideslip_core CLI11::CLI11)
 
 # Install (README.md#install): the binary, sideslip-plot (scripts/plot) and the man page; configs, shipped

@@ -2,12 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test executable per folder under tests/ (bench and golden excepted), so that areas build apart.
-# Unity build (SIDESLIP_UNITY_TESTS, on by default): each executable compiles its folder's sources as one
+# Unity build (SIDESLIP_UNITY, on by default): each executable compiles its folder's sources as one
 # translation unit, so the GoogleTest, Eigen and JSON templates the files share are instantiated and
 # compiled once per folder instead of once per file (tests/estimators, 11 files: 27 s of compiler time
 # against 75 s). One batch per folder rather than CMake's batches of 8, so that whether a folder
 # compiles does not depend on how its files fall into batches: a name in one test file's anonymous
-# namespace must differ from those of every other file of its folder. -DSIDESLIP_UNITY_TESTS=OFF
+# namespace must differ from those of every other file of its folder. -DSIDESLIP_UNITY=OFF
 # rebuilds only the edited file while working on one test.
 # The built executable's and the source tree's paths, in one generated source (support/build_paths.hpp).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_paths.cpp CONTENT
@@ -31,7 +31,7 @@ foreach(dir ${SIDESLIP_TEST_DIRS})
     continue()
   endif()
   add_executable(${area}_tests ${area_sources})
-  set_target_properties(${area}_tests PROPERTIES UNITY_BUILD ${SIDESLIP_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 0)
+  set_target_properties(${area}_tests PROPERTIES UNITY_BUILD ${SIDESLIP_UNITY} UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(${area}_tests PRIVATE sideslip_core GTest::gtest GTest::gtest_main)
   target_include_directories(${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # End-to-end tests run the real executable on the shipped files: SIDESLIP_EXE, SIDESLIP_SOURCE_DIR.

@@ -19,8 +19,15 @@ constexpr int kRows = 360000;  // one hour at 100 Hz
 constexpr double kStep_s = 0.01;
 constexpr std::size_t kStepsAtT = 90000;  // rows span 3599.99 s: floor(3599.99 / 0.04) + 1
 
+// g++ says __SANITIZE_ADDRESS__, clang (the sanitizer suite's compiler) __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kUnderAsan = true;  // shadow memory and the quarantine make RSS meaningless
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kUnderAsan = true;
+#else
+constexpr bool kUnderAsan = false;
+#endif
 #else
 constexpr bool kUnderAsan = false;
 #endif
