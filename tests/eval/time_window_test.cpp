@@ -37,19 +37,14 @@ Trace log_at(double step_s, std::size_t n) {
   return t;
 }
 
+// Every sampled signal equal, through the one list of the Trace's fields (signals.hpp).
 void expect_same_trace(const Trace& a, const Trace& b) {
   EXPECT_EQ(a.time_s, b.time_s);
-  EXPECT_EQ(a.vx_mps, b.vx_mps);
-  EXPECT_EQ(a.vy_mps, b.vy_mps);
-  EXPECT_EQ(a.beta_rad, b.beta_rad);
-  EXPECT_EQ(a.yaw_rate_rad_s, b.yaw_rate_rad_s);
-  EXPECT_EQ(a.ax_mps2, b.ax_mps2);
-  EXPECT_EQ(a.ay_mps2, b.ay_mps2);
-  EXPECT_EQ(a.steer_rad, b.steer_rad);
-  for (std::size_t w = 0; w < 4; ++w) {
-    EXPECT_EQ(a.wheel_spin_rad_s[w], b.wheel_spin_rad_s[w]);
-    EXPECT_EQ(a.wheel_speed_mps[w], b.wheel_speed_mps[w]);
-  }
+  Trace b_fields = b;  // for_each_sampled_signal's second trace is writable
+  for_each_sampled_signal(a, b_fields, [](const std::vector<double>& x, const std::vector<double>& y) {
+    EXPECT_EQ(x, y);
+  });
+  EXPECT_EQ(a.recorded_beta_rad.size(), b.recorded_beta_rad.size());
 }
 
 // The rows i0 .. i1 of `log`, built by hand (the file a user would have cut).
