@@ -162,19 +162,9 @@ void for_each_object(JsonObjectReader& parent, std::string_view key, bool requir
 }  // namespace
 
 SensorSettings scale_sensor_noise(SensorSettings s, double scale) {
-  s.yaw_rate_noise_rad_s *= scale;
-  s.ax_noise_mps2 *= scale;
-  s.ay_noise_mps2 *= scale;
-  s.steer_noise_rad *= scale;
-  s.speed_noise_mps *= scale;
-  // The random-walk drifts and the sample-time jitter are random sensor errors too: scale 0 is a sensor
-  // without any random draw. Biases, latencies and quantization steps are deterministic: unchanged.
-  s.yaw_rate_drift_rad_s_sqrt_s *= scale;
-  s.ax_drift_mps2_sqrt_s *= scale;
-  s.ay_drift_mps2_sqrt_s *= scale;
-  s.steer_drift_rad_sqrt_s *= scale;
-  s.speed_drift_mps_sqrt_s *= scale;
-  s.sample_time_jitter_s *= scale;
+  // Every random draw (white noise, random-walk drift, sample-time jitter): scale 0 is a sensor without
+  // any random draw. Biases, latencies and quantization steps are deterministic: unchanged.
+  for (const auto& stream_sigma : kNoiseStreamSigmas) s.*stream_sigma.second *= scale;
   return s;
 }
 

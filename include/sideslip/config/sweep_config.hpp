@@ -90,8 +90,9 @@ std::optional<SimulatedCase> scenario_simulation(const SweepConfig& config, std:
                                                  std::size_t point);
 std::size_t case_seed_count(const SweepConfig& config, std::size_t case_index);
 
-// Every random error of `s` multiplied by `scale` (≥ 0): the white-noise σ, the drift σ and the sample-time
-// jitter σ. Biases, latencies, quantization steps and the speed source are unchanged.
+// Every random error of `s` multiplied by `scale` (≥ 0): the σ of each noise stream (kNoiseStreamSigmas,
+// sensor_model.hpp: white noise, drift, sample-time jitter). Biases, latencies, quantization steps and the
+// speed source are unchanged.
 SensorSettings scale_sensor_noise(SensorSettings s, double scale);
 
 }  // namespace sideslip

@@ -89,6 +89,23 @@ enum class NoiseStream : std::uint64_t {
   kSampleTimeJitter = 11,
 };
 
+// The σ each noise stream draws with: the sensor errors that are random. Biases, latencies and
+// quantization steps are deterministic and have no stream. The sweep's `noise_scale` scales exactly
+// these members (scale_sensor_noise, sweep_config.hpp).
+inline constexpr std::pair<NoiseStream, double SensorSettings::*> kNoiseStreamSigmas[] = {
+    {NoiseStream::kYawRate, &SensorSettings::yaw_rate_noise_rad_s},
+    {NoiseStream::kAx, &SensorSettings::ax_noise_mps2},
+    {NoiseStream::kAy, &SensorSettings::ay_noise_mps2},
+    {NoiseStream::kSteer, &SensorSettings::steer_noise_rad},
+    {NoiseStream::kSpeed, &SensorSettings::speed_noise_mps},
+    {NoiseStream::kYawRateDrift, &SensorSettings::yaw_rate_drift_rad_s_sqrt_s},
+    {NoiseStream::kAxDrift, &SensorSettings::ax_drift_mps2_sqrt_s},
+    {NoiseStream::kAyDrift, &SensorSettings::ay_drift_mps2_sqrt_s},
+    {NoiseStream::kSteerDrift, &SensorSettings::steer_drift_rad_sqrt_s},
+    {NoiseStream::kSpeedDrift, &SensorSettings::speed_drift_mps_sqrt_s},
+    {NoiseStream::kSampleTimeJitter, &SensorSettings::sample_time_jitter_s},
+};
+
 // The nearest multiple of `step` (step > 0), or `value` itself when step is 0.
 double quantize(double value, double step);
 
