@@ -25,6 +25,7 @@
 #include "sideslip/formats/maneuver_csv_writer.hpp"
 #include "sideslip/reports/replay_report.hpp"
 #include "sideslip/sim/maneuver.hpp"
+#include "sideslip/sim/shipped_maneuvers.hpp"
 #include "sideslip/sim/simulator.hpp"
 #include "sideslip/sim/surface.hpp"
 #include "sideslip/truth/truth_source.hpp"
@@ -149,10 +150,10 @@ void run_simulate(const SimulateArgs& args) {
   const bool default_vehicle = args.vehicle == RunConfig{}.vehicle_path;
   request.vehicle = require_input_file(
       args.vehicle, "vehicle file", default_vehicle ? "the built-in default; --vehicle names another" : "");
+  request.maneuver = args.maneuver;
+  request.maneuver_config = args.maneuver_config;
   request.maneuver_config = require_input_file(
-      args.maneuver_config.empty() ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
-                                   : args.maneuver_config,
-      "maneuver config",
+      request.maneuver_path(), "maneuver config",
       args.maneuver_config.empty() ? fmt::format("the shipped maneuver '{}'; --maneuver-config names a file", args.maneuver)
                                    : "");
   const std::vector<std::string> inputs = {request.vehicle, request.maneuver_config};
@@ -231,12 +232,9 @@ void add_simulate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Simulate a maneuver on the reference vehicle, write a CarSim-style CSV");
   cmd->add_option("--maneuver", args->maneuver,
-                  "dlc | slalom | constant_steer[_mild|_limit] | sine_steer[_mild|_limit|_limit_low_mu] | "
-                  "straight_bank "
-                  "(configs/maneuvers/<name>.json); required unless --replay")
-      ->check(one_of("--maneuver", {"dlc", "slalom", "constant_steer", "constant_steer_mild",
-                                    "constant_steer_limit", "sine_steer", "sine_steer_mild",
-                                    "sine_steer_limit", "sine_steer_limit_low_mu", "straight_bank"}));
+                  fmt::format("{} (configs/maneuvers/<name>.json); required unless --replay",
+                              sim::shipped_maneuvers_summary()))
+      ->check(one_of("--maneuver", sim::shipped_maneuver_names()));
   cmd->add_option("--mu", args->mu, "high (0.85) | low (0.35) | split (left 0.35 / right 0.85) | a value")
       ->capture_default_str()
       ->check(mistyped_surface_name());

@@ -3,9 +3,12 @@
 // errors say what the flag needs, and every usage error is one line and exit 2.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <string>
 
+#include "sideslip/sim/shipped_maneuvers.hpp"
 #include "sideslip/version.hpp"
 #include "support/cli_runner.hpp"
 
@@ -121,9 +124,8 @@ TEST_F(UsageMessages, MistypedEnumeratedValuesSuggestTheClosest) {
                      "--format: 'tabl' is not one of table, json; did you mean 'table'?");
   expect_usage_error(
       "simulate --maneuver dlx -o x.csv",
-      "--maneuver: 'dlx' is not one of dlc, slalom, constant_steer, constant_steer_mild, "
-      "constant_steer_limit, sine_steer, sine_steer_mild, sine_steer_limit, sine_steer_limit_low_mu, "
-      "straight_bank; did you mean 'dlc'?");
+      fmt::format("--maneuver: 'dlx' is not one of {}; did you mean 'dlc'?",
+                  fmt::join(sideslip::sim::kShippedManeuvers, ", ")));
   expect_usage_error("simulate --maneuver dlc --mu hgh -o x.csv",
                      "--mu: 'hgh' is not high, low, split, or a friction value; did you mean 'high'?");
   // Far from every value: the list alone.
