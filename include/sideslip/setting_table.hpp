@@ -48,6 +48,12 @@ struct SettingBounds {
   }
 };
 
+// "" when `bounds` admit the finite `v`, else why not: "400 is not in (0, 300]" (after a flag or key).
+inline std::string out_of_bounds(double v, const SettingBounds& bounds) {
+  if (std::isfinite(v) && bounds.admits(v)) return {};
+  return fmt::format("{} is not {}", v, bounds.text());
+}
+
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 inline constexpr SettingBounds kAnyNumber{};
 inline constexpr SettingBounds kPositive{0.0, kInfinity, true, false};

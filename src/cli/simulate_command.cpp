@@ -26,6 +26,7 @@
 #include "sideslip/reports/replay_report.hpp"
 #include "sideslip/sim/maneuver.hpp"
 #include "sideslip/sim/shipped_maneuvers.hpp"
+#include "sideslip/sim/simulation_bounds.hpp"
 #include "sideslip/sim/simulator.hpp"
 #include "sideslip/sim/surface.hpp"
 #include "sideslip/truth/truth_source.hpp"
@@ -56,6 +57,13 @@ struct SimulateArgs {
   std::string format = "table";
   bool vehicle_given = false, maneuver_given = false, speed_given = false, maneuver_config_given = false;
 };
+
+// `value` when `bounds` admit it, else InputError "--flag: V is not in (0, 300]".
+double flag_within(double value, const SettingBounds& bounds, const char* flag) {
+  if (const std::string why = out_of_bounds(value, bounds); !why.empty())
+    throw InputError(fmt::format("{}: {}", flag, why));
+  return value;
+}
 
 // The flags that belong to one mode only: the one given in the other mode is named.
 void check_mode_flags(const SimulateArgs& args) {
@@ -105,7 +113,8 @@ void run_replay(const SimulateArgs& args) {
   request.integration_step_s = args.integration_step_s;
   request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
   if (args.stiffness_friction_exponent_given)
-    request.stiffness_friction_exponent = args.stiffness_friction_exponent;
+    request.stiffness_friction_exponent = flag_within(
+        args.stiffness_friction_exponent, sim::kStiffnessFrictionExponentBounds, "--stiffness-friction-exponent");
   std::vector<std::string> inputs = {request.log.path, request.vehicle};
   if (args.config) inputs.push_back(config_path);
   check_output_targets(std::vector<std::string>{args.output}, inputs);
@@ -134,17 +143,10 @@ void run_simulate(const SimulateArgs& args) {
     run_replay(args);
     return;
   }
-  if (!(args.speed_kmh > 0.0 && args.speed_kmh <= 300.0)) {
-    throw InputError(fmt::format("--speed-kmh: {} is not in (0, 300]", args.speed_kmh));
-  }
+  flag_within(args.speed_kmh, sim::kEntrySpeedKmhBounds, "--speed-kmh");
   sim::SurfaceSpec surface = sim::surface_from_name(args.mu, "--mu");
-  const auto side = [](bool given, double value, const char* flag, double& target) {
-    if (!given) return;
-    if (!(value > 0.0 && value <= 2.0)) throw InputError(fmt::format("{}: {} is not in (0, 2]", flag, value));
-    target = value;
-  };
-  side(args.mu_left_given, args.mu_left, "--mu-left", surface.mu_left);
-  side(args.mu_right_given, args.mu_right, "--mu-right", surface.mu_right);
+  if (args.mu_left_given) surface.mu_left = flag_within(args.mu_left, sim::kFrictionBounds, "--mu-left");
+  if (args.mu_right_given) surface.mu_right = flag_within(args.mu_right, sim::kFrictionBounds, "--mu-right");
 
   SimulationRequest request;
   const bool default_vehicle = args.vehicle == RunConfig{}.vehicle_path;
@@ -166,13 +168,9 @@ void run_simulate(const SimulateArgs& args) {
   request.output_step_s = args.output_step_s;
   request.integration_step_s = args.integration_step_s;
   request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
-  if (args.stiffness_friction_exponent_given) {
-    if (!(args.stiffness_friction_exponent >= 0.0 && args.stiffness_friction_exponent <= 1.0)) {
-      throw InputError(fmt::format("--stiffness-friction-exponent: {} is not in [0, 1]",
-                                   args.stiffness_friction_exponent));
-    }
-    request.stiffness_friction_exponent = args.stiffness_friction_exponent;
-  }
+  if (args.stiffness_friction_exponent_given)
+    request.stiffness_friction_exponent = flag_within(
+        args.stiffness_friction_exponent, sim::kStiffnessFrictionExponentBounds, "--stiffness-friction-exponent");
   const SimulationNames names;  // the flags' names, no prefix
   const SimulatedTruth simulated = simulate(request, request.vehicle, names);
   const sim::SimulationResult& result = simulated.result;

@@ -8,6 +8,7 @@
 #include "sideslip/config/physical_range.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/formats/json_reader.hpp"
+#include "sideslip/sim/simulation_bounds.hpp"
 #include "sideslip/units.hpp"
 
 namespace sideslip::sim {
@@ -61,7 +62,8 @@ constexpr PhysicalRange kRanges[] = {
     {"tire.axle_cornering_stiffness_front_n_per_rad", 500.0, 1.0e7, "N/rad"},
     {"tire.axle_cornering_stiffness_rear_n_per_rad", 500.0, 1.0e7, "N/rad"},
     {"tire.friction_load_sensitivity", -1.0, 1.0, ""},
-    {"tire.stiffness_friction_exponent", 0.0, 1.0, ""},
+    {"tire.stiffness_friction_exponent", sim::kStiffnessFrictionExponentBounds.min,
+     sim::kStiffnessFrictionExponentBounds.max, ""},
     // At the wheels: a 1 kW quadricycle to a 10 MW mining haul truck; torques up to 1 MN m (a truck
     // in its lowest gear is ≈ 100 kN m).
     {"drivetrain.max_drive_torque_nm", 10.0, 1.0e6, "N m"},
@@ -177,8 +179,9 @@ SimVehicle sim_vehicle_from_file(const VehicleFile& file, const std::string& sou
     v.tire.friction_load_sensitivity = in_range(*t, "friction_load_sensitivity");
     // Optional: friction dependence of the slip stiffnesses (tire.hpp), default off.
     v.tire.stiffness_friction_exponent = in_range_or(*t, "stiffness_friction_exponent", 0.0);
-    v.tire.reference_friction = t->positive_number_or("reference_friction", 0.85);
-    if (!(v.tire.reference_friction <= 2.0)) t->fail("reference_friction", "must be in (0, 2]");
+    v.tire.reference_friction = t->number_or("reference_friction", 0.85);
+    if (const std::string why = out_of_bounds(v.tire.reference_friction, sim::kFrictionBounds); !why.empty())
+      t->fail("reference_friction", why);
     // Magic Formula shape factors (Pacejka 2006, §4.3.2): C in (1, 2) gives a curve with one peak
     // that falls towards an asymptote (C = 2 would make the sliding force zero).
     if (!(v.tire.shape_lateral > 1.0 && v.tire.shape_lateral < 2.0))

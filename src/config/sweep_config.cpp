@@ -10,6 +10,7 @@
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "sideslip/formats/message_text.hpp"
+#include "sideslip/sim/simulation_bounds.hpp"
 #include "sideslip/sim/simulator.hpp"
 #include "sideslip/sim/surface.hpp"
 
@@ -34,9 +35,9 @@ nlohmann::json nested_object(const std::string& dotted_key, const nlohmann::json
   return j;
 }
 
-double positive_in(JsonObjectReader& r, std::string_view key, double fallback, double upper) {
-  const double v = r.positive_number_or(key, fallback);
-  if (v > upper) r.fail(key, fmt::format("must be <= {} (got {})", upper, v));
+double number_within(JsonObjectReader& r, std::string_view key, double fallback, const SettingBounds& bounds) {
+  const double v = r.number_or(key, fallback);
+  if (const std::string why = out_of_bounds(v, bounds); !why.empty()) r.fail(key, why);
   return v;
 }
 
@@ -52,10 +53,10 @@ SimulatedCase simulated_case_from_json(JsonObjectReader& r) {
     s.mu_left = surface.mu_left;
     s.mu_right = surface.mu_right;
   }
-  s.mu_left = positive_in(r, "mu_left", s.mu_left, 2.0);
-  s.mu_right = positive_in(r, "mu_right", s.mu_right, 2.0);
-  s.speed_kmh = positive_in(r, "speed_kmh", 0.0, 300.0);
+  s.mu_left = number_within(r, "mu_left", s.mu_left, sim::kFrictionBounds);
+  s.mu_right = number_within(r, "mu_right", s.mu_right, sim::kFrictionBounds);
   if (!r.has("speed_kmh")) r.fail("speed_kmh", "required key is missing");
+  s.speed_kmh = number_within(r, "speed_kmh", 0.0, sim::kEntrySpeedKmhBounds);
   s.output_step_s = r.positive_number_or("output_step_s", s.output_step_s);
   s.integration_step_s = r.positive_number_or("integration_step_s", s.integration_step_s);
   // The maneuver's duration is known only when it is loaded: here the step alone; the run checks the total.
@@ -109,8 +110,8 @@ void apply_simulation_value(SimulatedCase& s, const std::string& key, const nloh
   }
   if (!value.is_number()) throw InputError(fmt::format("{}: expected a number, got {}", what, value.dump()));
   const double v = value.get<double>();
-  const double upper = key == "speed_kmh" ? 300.0 : 2.0;
-  if (!(v > 0.0 && v <= upper)) throw InputError(fmt::format("{}: {} is not in (0, {}]", what, v, upper));
+  const std::string why = out_of_bounds(v, key == "speed_kmh" ? sim::kEntrySpeedKmhBounds : sim::kFrictionBounds);
+  if (!why.empty()) throw InputError(fmt::format("{}: {}", what, why));
   if (key == "mu") {
     s.mu_left = s.mu_right = v;
   } else if (key == "mu_left") {

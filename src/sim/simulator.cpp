@@ -9,6 +9,7 @@
 #include "sideslip/error.hpp"
 #include "sideslip/sim/driver.hpp"
 #include "sideslip/sim/integration_stability.hpp"
+#include "sideslip/sim/simulation_bounds.hpp"
 #include "sideslip/sim/vehicle_model.hpp"
 #include "sideslip/units.hpp"
 
@@ -101,9 +102,8 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
   SimVehicle effective_vehicle = vehicle;
   if (options.stiffness_friction_exponent) {
     const double p = *options.stiffness_friction_exponent;
-    if (!(p >= 0.0 && p <= 1.0)) {
-      throw InputError(fmt::format("stiffness friction exponent must be in [0, 1], got {}", p));
-    }
+    if (const std::string why = out_of_bounds(p, kStiffnessFrictionExponentBounds); !why.empty())
+      throw InputError(fmt::format("stiffness friction exponent: {}", why));
     effective_vehicle.tire.stiffness_friction_exponent = p;
   }
   const VehicleModel model(effective_vehicle);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "sideslip/error.hpp"
+#include "sideslip/sim/simulation_bounds.hpp"
 
 namespace sideslip::sim {
 
@@ -20,9 +21,9 @@ SurfaceSpec surface_from_name(const std::string& name, const std::string& what) 
   if (name == "split") return {kLowMu, kHighMu};  // paper: low µ on the left [A]
   char* end = nullptr;
   const double mu = std::strtod(name.c_str(), &end);
-  if (name.empty() || end != name.c_str() + name.size() || !std::isfinite(mu) || !(mu > 0.0 && mu <= 2.0)) {
-    throw InputError(
-        fmt::format("{}: '{}' is not high, low, split or a friction value in (0, 2]", what, name));
+  if (name.empty() || end != name.c_str() + name.size() || !out_of_bounds(mu, kFrictionBounds).empty()) {
+    throw InputError(fmt::format("{}: '{}' is not high, low, split or a friction value {}", what, name,
+                                 kFrictionBounds.text()));
   }
   return {mu, mu};
 }
