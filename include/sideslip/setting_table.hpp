@@ -6,6 +6,7 @@
 // test regenerates from the tables. A new setting is a member and a row.
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -14,6 +15,7 @@
 #include <string_view>
 #include <utility>
 
+#include "sideslip/enum_names.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/units.hpp"
 
@@ -116,18 +118,11 @@ template <auto Member, const auto& Names>
 constexpr auto choice_setting(std::string_view key, std::string_view doc) {
   using S = typename detail::MemberOf<decltype(Member)>::Owner;
   SettingChoice<S> choice;
-  choice.get = [](const S& s) -> std::string_view {
-    for (const auto& [name, value] : Names)
-      if (s.*Member == value) return name;
-    return "?";
-  };
+  choice.get = [](const S& s) -> std::string_view { return name_of(Names, s.*Member); };
   choice.set = [](S& s, std::string_view wanted) {
-    for (const auto& [name, value] : Names) {
-      if (name != wanted) continue;
-      s.*Member = value;
-      return true;
-    }
-    return false;
+    const auto value = value_named(Names, wanted);
+    if (value) s.*Member = *value;
+    return value.has_value();
   };
   choice.name_at = [](std::size_t i) -> std::string_view {
     return i < std::size(Names) ? Names[i].first : std::string_view{};
@@ -145,11 +140,23 @@ std::string choice_names(const SettingChoice<S>& choice, std::string_view separa
   return out;
 }
 
-// A number setting's value in the unit the file writes it in.
+// An angle (rate) for a config or report, rounded to 15 significant digits so that print → parse →
+// print is a fixed point and 0.2 deg/s prints as 0.2, not as the 17-digit image of its radian value.
+inline double rad_to_printed_deg(double rad) {
+  // from_chars, not stod: stod throws on a subnormal (a config value below 2.2e-308).
+  const std::string text = fmt::format("{:.15g}", units::rad_to_deg(rad));
+  double deg = 0.0;
+  std::from_chars(text.data(), text.data() + text.size(), deg);
+  return deg;
+}
+
+// A number setting's value in the unit the file writes it in, as the writer prints it (a degree
+// setting through rad_to_printed_deg): the reader's fallback for an absent key, so that reading a
+// printed config and reading nothing give the same value.
 template <typename S>
 double value_as_written(const SettingField<S>& field, const S& s) {
   const double held = s.*field.number;
-  return field.scale == SettingScale::kDegrees ? units::rad_to_deg(held) : held;
+  return field.scale == SettingScale::kDegrees ? rad_to_printed_deg(held) : held;
 }
 
 // The construction-time check of every number in `table` (values set in code, and those the reader

@@ -17,6 +17,7 @@
 #include "member_flag.hpp"
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/config/vehicle_json.hpp"
+#include "sideslip/enum_names.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/data_files.hpp"
@@ -53,23 +54,15 @@ struct TimeBase {
 
 enum class MapStatus { kFound, kUnitGuessed, kMissingRequired, kMissing, kDisabled, kGuessed };
 
-std::string_view to_string(MapStatus s) {
-  switch (s) {
-    case MapStatus::kFound:
-      return "found";
-    case MapStatus::kUnitGuessed:
-      return "found, unit guessed";
-    case MapStatus::kMissingRequired:
-      return "MISSING (required)";
-    case MapStatus::kMissing:
-      return "absent (optional)";
-    case MapStatus::kDisabled:
-      return "disabled";
-    case MapStatus::kGuessed:
-      return "guessed";
-  }
-  return "";
-}
+constexpr EnumName<MapStatus> kMapStatusNames[] = {
+    {"found", MapStatus::kFound},
+    {"found, unit guessed", MapStatus::kUnitGuessed},
+    {"MISSING (required)", MapStatus::kMissingRequired},
+    {"absent (optional)", MapStatus::kMissing},
+    {"disabled", MapStatus::kDisabled},
+    {"guessed", MapStatus::kGuessed}};
+
+std::string_view to_string(MapStatus s) { return name_of(kMapStatusNames, s); }
 
 std::size_t file_line(const ManeuverTable& table, std::size_t row) {
   return row < table.line_of_row.size() ? table.line_of_row[row] : row + 2;

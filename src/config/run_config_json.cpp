@@ -7,6 +7,7 @@
 #include "sideslip/config/estimator_settings_json.hpp"
 #include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/eval/calibration_settings_table.hpp"
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/input_settings_table.hpp"
 #include "sideslip/formats/json_reader.hpp"
@@ -26,40 +27,15 @@ SensorSettings sensors_from_json(JsonObjectReader& r, SensorSettings s) {
 }
 
 CalibrationSettings calibration_from_json(JsonObjectReader& r, CalibrationSettings c) {
-  if (r.has("mode")) {
-    const std::string v = r.string("mode");
-    if (v == "off") {
-      c.mode = CalibrationSettings::Mode::kOff;
-    } else if (v == "window") {
-      c.mode = CalibrationSettings::Mode::kWindow;
-    } else if (v == "auto") {
-      c.mode = CalibrationSettings::Mode::kAuto;
-    } else {
-      r.fail("mode", fmt::format("unknown value '{}' (known: off, window, auto)", v));
-    }
-  }
-  c.start_s = r.number_or("start_s", c.start_s);
-  c.end_s = r.number_or("end_s", c.end_s);
+  read_settings(r, calibration_settings_table(), c);
   if (c.mode == CalibrationSettings::Mode::kWindow && !(c.end_s > c.start_s))
     r.fail("end_s", fmt::format("must be > start_s in mode 'window' (got {} and {})", c.start_s, c.end_s));
-  c.max_yaw_rate_rad_s =
-      units::deg_to_rad(r.positive_number_or("max_yaw_rate_deg_s", rad_to_printed_deg(c.max_yaw_rate_rad_s)));
-  c.max_steer_rad =
-      units::deg_to_rad(r.positive_number_or("max_steer_deg", rad_to_printed_deg(c.max_steer_rad)));
-  c.max_speed_rate_mps2 = r.positive_number_or("max_speed_rate_mps2", c.max_speed_rate_mps2);
-  c.min_duration_s = r.positive_number_or("min_duration_s", c.min_duration_s);
   r.finish();
   return c;
 }
 
 nlohmann::json calibration_to_json(const CalibrationSettings& c) {
-  return {{"mode", to_string(c.mode)},
-          {"start_s", c.start_s},
-          {"end_s", c.end_s},
-          {"max_yaw_rate_deg_s", rad_to_printed_deg(c.max_yaw_rate_rad_s)},
-          {"max_steer_deg", rad_to_printed_deg(c.max_steer_rad)},
-          {"max_speed_rate_mps2", c.max_speed_rate_mps2},
-          {"min_duration_s", c.min_duration_s}};
+  return settings_to_json(calibration_settings_table(), c);
 }
 
 TimeWindow window_from_json(JsonObjectReader& r, TimeWindow w) {

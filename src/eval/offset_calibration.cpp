@@ -129,16 +129,6 @@ void remove_offsets(std::span<Measurement> measurements, const SensorOffsets& o)
   }
 }
 
-std::string_view to_string(CalibrationSettings::Mode mode) {
-  switch (mode) {
-    case CalibrationSettings::Mode::kWindow:
-      return "window";
-    case CalibrationSettings::Mode::kAuto:
-      return "auto";
-    case CalibrationSettings::Mode::kOff:
-      break;
-  }
-  return "off";
-}
+std::string_view to_string(CalibrationSettings::Mode mode) { return name_of(kCalibrationModeNames, mode); }
 
 }  // namespace sideslip

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sideslip/enum_names.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/sensors/rng.hpp"
 #include "sideslip/units.hpp"
@@ -212,19 +213,8 @@ std::vector<Measurement> make_measurements(const Trace& truth, const SensorSetti
   return out;
 }
 
-namespace {
-
-template <typename Enum, std::size_t N>
-std::string_view name_in(const std::pair<std::string_view, Enum> (&names)[N], Enum e) {
-  for (const auto& [name, value] : names)
-    if (value == e) return name;
-  return "?";
-}
-
-}  // namespace
-
-std::string_view to_string(SpeedSource s) { return name_in(kSpeedSourceNames, s); }
-std::string_view to_string(WheelAxle a) { return name_in(kWheelAxleNames, a); }
-std::string_view to_string(AccelerometerSource a) { return name_in(kAccelerometerSourceNames, a); }
+std::string_view to_string(SpeedSource s) { return name_of(kSpeedSourceNames, s); }
+std::string_view to_string(WheelAxle a) { return name_of(kWheelAxleNames, a); }
+std::string_view to_string(AccelerometerSource a) { return name_of(kAccelerometerSourceNames, a); }
 
 }  // namespace sideslip

@@ -19,6 +19,7 @@
 #include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/estimators/estimator_settings_table.hpp"
 #include "sideslip/estimators/fusion_settings_table.hpp"
+#include "sideslip/eval/calibration_settings_table.hpp"
 #include "sideslip/formats/input_settings_table.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
 
@@ -98,6 +99,11 @@ void for_each_section(Fn&& fn) {
      "`max_time_gap_samples` and `time_gaps` are the README's (section \"Config\"); `consistency` is printed "
      "by `--print-config` only when it is not the default.",
      input_settings_table(), defaults.input);
+  fn("calibration",
+     "Offset calibration from the log itself ([config.md](config.md#offset-calibration), "
+     "`include/sideslip/eval/offset_calibration.hpp`). Besides each key's bounds, mode `window` needs "
+     "`end_s` > `start_s`.",
+     calibration_settings_table(), defaults.calibration);
 }
 
 // Keys a block reads beside its table (older keys the README's Config table documents), and the table

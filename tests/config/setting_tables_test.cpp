@@ -13,7 +13,9 @@
 #include "support/io_test_support.hpp"
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/estimators/estimator_settings_table.hpp"
+#include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/estimators/fusion_settings_table.hpp"
+#include "sideslip/eval/calibration_settings_table.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
 
 namespace sideslip {
@@ -54,6 +56,11 @@ Block<EkfSettings> ekf_block() {
 Block<FusionSettings> fusion_block() {
   return {"estimators.fusion", nlohmann::json::json_pointer("/estimators/fusion"), fusion_settings_table(),
           [](RunConfig& c) -> FusionSettings& { return c.estimators.fusion; }};
+}
+
+Block<CalibrationSettings> calibration_block() {
+  return {"calibration", nlohmann::json::json_pointer("/calibration"), calibration_settings_table(),
+          [](RunConfig& c) -> CalibrationSettings& { return c.calibration; }};
 }
 
 // A config that sets one key of the block.
@@ -209,6 +216,51 @@ TEST(SettingTables, FusionRatioAndProbabilityAreCheckedWhereTheyAreRead) {
   f.consistency_probability = 1.0;
   EXPECT_EQ(error_of([&] { check_settings(fusion_settings_table(), f, "estimators.fusion"); }),
             "key 'estimators.fusion.consistency_probability': must be a finite number in (0.5, 1), got 1");
+}
+
+TEST(SettingTables, CalibrationTableDrivesItsBlock) {
+  // Mode `window` needs end_s > start_s, so the mode cannot be set alone: its names are read with a window.
+  const Block<CalibrationSettings> block = calibration_block();
+  expect_keys_and_members_unique(block);
+  expect_bounds_enforced(block);
+  for (const auto& [name, mode] : kCalibrationModeNames) {
+    const RunConfig read = run_config_from_json(
+        nlohmann::json{{"calibration", {{"mode", name}, {"start_s", 1.0}, {"end_s", 2.0}}}}, "cfg.json");
+    EXPECT_EQ(read.calibration.mode, mode) << name;
+    EXPECT_EQ(to_string(mode), name);
+  }
+  EXPECT_EQ(run_config_error_of(R"({"calibration": {"mode": "magic"}})"),
+            "cfg.json: key 'calibration.mode': unknown value 'magic' (known: off, window, auto)");
+}
+
+// Every degree key reads back what the writer prints: an absent key and the printed value give the same
+// bits (value_as_written, the one rule), so --print-config's output runs as the config it came from.
+template <typename S>
+void expect_degrees_read_as_printed(const Block<S>& block) {
+  RunConfig c;
+  S& s = block.settings(c);
+  double rad = 0.0123456789012345678;
+  for (const SettingField<S>& field : block.table)
+    if (field.kind == SettingKind::kNumber && field.scale == SettingScale::kDegrees) s.*field.number = (rad *= 1.7);
+  S from_nothing = s, from_print = s;
+  const nlohmann::json empty = nlohmann::json::object(), printed_json = settings_to_json(block.table, s);
+  JsonObjectReader nothing(empty, "empty");
+  read_settings(nothing, block.table, from_nothing);
+  JsonObjectReader printed(printed_json, "printed");
+  read_settings(printed, block.table, from_print);
+  for (const SettingField<S>& field : block.table) {
+    if (field.kind != SettingKind::kNumber || field.scale != SettingScale::kDegrees) continue;
+    EXPECT_EQ(from_nothing.*field.number, from_print.*field.number) << block.section << "." << field.key;
+    EXPECT_EQ(from_nothing.*field.number, units::deg_to_rad(rad_to_printed_deg(s.*field.number))) << field.key;
+  }
+}
+
+TEST(SettingTables, DegreeKeysReadAsTheyPrint) {
+  expect_degrees_read_as_printed(sensors_block());
+  expect_degrees_read_as_printed(estimators_block());
+  expect_degrees_read_as_printed(ekf_block());
+  expect_degrees_read_as_printed(fusion_block());
+  expect_degrees_read_as_printed(calibration_block());
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // inside). Every field of estimator_settings.hpp has a key; unknown keys are errors naming the path.
 #include <nlohmann/json.hpp>
 
-#include "sideslip/config/setting_table_json.hpp"  // rad_to_printed_deg
+#include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/estimators/estimator_settings.hpp"
 
 namespace sideslip {

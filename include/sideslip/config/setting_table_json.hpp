@@ -13,10 +13,6 @@
 
 namespace sideslip {
 
-// An angle (rate) for a config or report, rounded to 15 significant digits so that print → parse →
-// print is a fixed point and 0.2 deg/s prints as 0.2.
-double rad_to_printed_deg(double rad);
-
 // Reads the keys of `table` present in `r` on top of `s` (absent keys keep their value; a number is
 // checked against its bounds either way). Does not call finish(): the caller may read keys of its own.
 template <typename S>
@@ -49,8 +45,7 @@ nlohmann::json settings_to_json(std::span<const SettingField<S>> table, const S&
   for (const SettingField<S>& field : table) {
     switch (field.kind) {
       case SettingKind::kNumber:
-        j[std::string(field.key)] =
-            field.scale == SettingScale::kDegrees ? rad_to_printed_deg(s.*field.number) : s.*field.number;
+        j[std::string(field.key)] = value_as_written(field, s);
         break;
       case SettingKind::kFlag:
         j[std::string(field.key)] = s.*field.flag;

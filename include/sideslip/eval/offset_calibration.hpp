@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sideslip/enum_names.hpp"
 #include "sideslip/signals.hpp"
 
 namespace sideslip {
@@ -58,6 +59,13 @@ CalibrationResult estimate_offsets(std::span<const Measurement> measurements,
 
 // Subtracts the offsets from every sample (yaw rate, ax, ay, steer); speed and time untouched.
 void remove_offsets(std::span<Measurement> measurements, const SensorOffsets& offsets);
+
+// The modes' names in configs and reports (to_string, and the calibration table's choice,
+// calibration_settings_table.cpp).
+inline constexpr EnumName<CalibrationSettings::Mode> kCalibrationModeNames[] = {
+    {"off", CalibrationSettings::Mode::kOff},
+    {"window", CalibrationSettings::Mode::kWindow},
+    {"auto", CalibrationSettings::Mode::kAuto}};
 
 std::string_view to_string(CalibrationSettings::Mode mode);
 
