@@ -37,15 +37,33 @@ std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::
 
 std::string_view type_name(const nlohmann::json& j) { return j.type_name(); }
 
-// nlohmann keeps the last of two equal keys; a config that says "seed" twice is a mistake to report.
-// Runs on text nlohmann has accepted, so the token structure is valid JSON.
-void reject_duplicate_keys(std::string_view text, const std::string& source) {
-  struct Frame {
-    bool object;
-    bool expect_key;
-    std::unordered_map<std::string, std::pair<std::size_t, std::size_t>> keys;  // key → line, column
-  };
-  std::vector<Frame> stack;
+// Where a value sits, for the messages: "cases[0].speed_kmh" ("" at the top level).
+struct TokenFrame {
+  bool object;
+  bool expect_key;
+  std::unordered_map<std::string, std::pair<std::size_t, std::size_t>> keys;  // key → line, column
+  std::string key;          // object: the key of the value being read
+  std::size_t index = 0;    // array: the index of the value being read
+};
+
+std::string value_path(const std::vector<TokenFrame>& stack) {
+  std::string path;
+  for (const TokenFrame& f : stack)
+    path += f.object ? fmt::format("{}{}", path.empty() ? "" : ".", f.key) : fmt::format("[{}]", f.index);
+  return path;
+}
+
+bool is_number_char(char c) {
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+}
+
+// Two checks nlohmann does not make, on text it has accepted (so the token structure is valid JSON):
+// - two equal keys in one object (nlohmann keeps the last; a config that says "seed" twice is a mistake);
+// - a number whose magnitude is below the smallest double (1e-400: nlohmann reads 0): the number reader's
+//   "out of range" (formats/number_text.hpp), as a CSV or VBO cell says it, naming the key. (Beyond the
+//   largest double, 1e999, nlohmann itself throws: parse_json_text.)
+void check_keys_and_numbers(std::string_view text, const std::string& source) {
+  std::vector<TokenFrame> stack;
   std::size_t line = 1, column = 1;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -72,16 +90,35 @@ void reject_duplicate_keys(std::string_view text, const std::string& source) {
                                        start_line, start_column, quoted_for_message(key), it->second.first,
                                        it->second.second));
         }
+        stack.back().key = key;
         stack.back().expect_key = false;
       }
       continue;
     }
+    if (c == '-' || (c >= '0' && c <= '9')) {
+      std::size_t end = i;
+      while (end < text.size() && is_number_char(text[end])) ++end;
+      const std::string_view number = text.substr(i, end - i);
+      double value = 0.0;
+      if (parse_number(number, value) == NumberStatus::kOutOfRange) {
+        const std::string path = value_path(stack);
+        throw InputError(fmt::format("{}:{}:{}: {}{}: '{}'", source, line, column,
+                                     path.empty() ? "" : fmt::format("key '{}': ", quoted_for_message(path)),
+                                     number_problem(NumberStatus::kOutOfRange), quoted_for_message(number, 200)));
+      }
+      column += end - i;
+      i = end - 1;
+      continue;
+    }
     if (c == '{' || c == '[') {
-      stack.push_back({c == '{', c == '{', {}});
+      stack.push_back({c == '{', c == '{', {}, {}, 0});
     } else if (c == '}' || c == ']') {
       if (!stack.empty()) stack.pop_back();
-    } else if (c == ',' && !stack.empty() && stack.back().object) {
-      stack.back().expect_key = true;
+    } else if (c == ',' && !stack.empty()) {
+      if (stack.back().object)
+        stack.back().expect_key = true;
+      else
+        ++stack.back().index;
     }
     if (c == '\n') {
       ++line;
@@ -128,7 +165,7 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& source)
   reject_deep_nesting(text, source);
   try {
     nlohmann::json j = nlohmann::json::parse(text.begin(), text.end());
-    reject_duplicate_keys(text, source);
+    check_keys_and_numbers(text, source);
     return j;
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is 1-based and points one past the offending character.
