@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "estimator_validation.hpp"
+#include "sideslip/estimators/estimator_settings_table.hpp"
 #include "sideslip/estimators/kinematic_state.hpp"
 
 namespace sideslip {
@@ -79,8 +79,7 @@ Eigen::Matrix3d ekf_process_noise(const EkfSettings& s) {
 }
 
 KinematicEkf::KinematicEkf(const VehicleParams& vehicle, const EstimatorSettings& settings)
-    : settings_(settings), fallback_(vehicle) {
-  detail::validate_common(vehicle, settings);
+    : KinematicEstimator(vehicle, settings) {
   check_settings(ekf_settings_table(), settings.ekf, "estimators.ekf");
   process_noise_ = ekf_process_noise(settings.ekf);
   speed_variance_mps2_ = settings.ekf.speed_noise_mps * settings.ekf.speed_noise_mps;
@@ -88,31 +87,22 @@ KinematicEkf::KinematicEkf(const VehicleParams& vehicle, const EstimatorSettings
 
 void KinematicEkf::reset(const Measurement& first) {
   // [A] x̄_0 = [vx,t,0, 0], M_0 = P0.
-  prior_state_(kVx) = std::isfinite(first.speed_mps) ? first.speed_mps : 0.0;
-  prior_state_(kVy) = 0.0;
+  prior_state_ = start(first);
   const double sx = settings_.ekf.initial_vx_std_mps, sy = settings_.ekf.initial_vy_std_mps;
   prior_covariance_ << sx * sx, 0.0, 0.0, sy * sy;
-  last_ = Estimate{};
-  last_.vx_mps = prior_state_(kVx);
   store_covariance(prior_covariance_, last_);
 }
 
 Estimate KinematicEkf::step(const Measurement& m) {
   // 1. Invalid sample: hold x̄ and M.
-  if (!detail::valid_sample(m)) {
-    return detail::held_after_fault(last_);
+  if (is_fault(m)) return held_after_fault();
+  // 2. Low speed: β = vy/vx is not formed; v̄x follows the measured speed, v̄y and M are held.
+  if (below_min_speed(m)) {
+    Estimate held = low_speed_estimate(m, prior_state_);
+    store_covariance(prior_covariance_, held);
+    return last_ = held;
   }
   Estimate out;
-  // 2. Low speed: β = vy/vx is not formed; v̄x follows the measured speed, v̄y and M are held.
-  if (m.speed_mps < settings_.min_speed_mps) {
-    prior_state_(kVx) = m.speed_mps;
-    out.vx_mps = prior_state_(kVx);
-    out.vy_mps = prior_state_(kVy);
-    out.gates.set(GateReason::kLowSpeed);
-    store_covariance(prior_covariance_, out);
-    last_ = out;
-    return out;
-  }
   const double r = m.yaw_rate_rad_s, t = settings_.period_s;
   const bool low_yaw = LowYawFallback::active(r, settings_.yaw_rate_threshold_rad_s);
   // 3. Measurement update (22)-(23), skipped while gated.
@@ -127,7 +117,7 @@ Estimate KinematicEkf::step(const Measurement& m) {
   const Eigen::Vector2d& emitted = literal ? prior_state_ : posterior_state;
   out.vx_mps = emitted(kVx);
   out.vy_mps = emitted(kVy);
-  out.beta_rad = emitted(kVx) >= settings_.min_speed_mps ? std::atan(emitted(kVy) / emitted(kVx)) : 0.0;
+  out.beta_rad = sideslip_rad(emitted);
   if (low_yaw) out.gates.set(GateReason::kLowYawFallback);
   if (!update.valid) out.gates.set(GateReason::kBadVariance);
   Innovation& speed = out.innovation(InnovationKind::kSpeed);
@@ -151,13 +141,8 @@ Estimate KinematicEkf::step(const Measurement& m) {
                                        : Eigen::Vector2d(phi * posterior_state + t * input);
   if (low_yaw) {
     // Eqs (25)-(26) [C]: vy from the physical fallback; vx without update or from the measured speed [A].
-    if (m.speed_mps >= fallback_.min_usable_speed_mps(t)) {
-      next_state(kVy) = fallback_.next_vy_mps(linearisation_state(kVy), r, m.speed_mps, m.steer_rad, t);
-    } else {
-      next_state(kVy) = linearisation_state(kVy);  // [A] too slow for the discretised fallback: hold
-      out.gates.set(GateReason::kLowSpeed);
-    }
-    if (settings_.gated_speed == EstimatorSettings::GatedSpeed::kMeasured) next_state(kVx) = m.speed_mps;
+    next_state(kVy) = fallback_vy_mps(linearisation_state(kVy), m, out);
+    next_state(kVx) = gated_vx_mps(next_state(kVx), m);
   }
   prior_state_ = next_state;
   prior_covariance_ = predicted_covariance(posterior_covariance, phi, gamma1, process_noise_);

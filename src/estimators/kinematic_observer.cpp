@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "estimator_validation.hpp"
+#include "estimator_validation.hpp"  // the envelope bound of |r|
 #include "sideslip/estimators/kinematic_state.hpp"
 
 namespace sideslip {
@@ -20,8 +20,7 @@ double fw_max_abs_yaw_rate_rad_s() { return detail::kMaxAbsYawRate_rad_s; }
 double fw_max_stable_alpha(double period_s) { return 2.0 / (period_s * fw_max_abs_yaw_rate_rad_s()); }
 
 KinematicObserver::KinematicObserver(const VehicleParams& vehicle, const EstimatorSettings& settings)
-    : settings_(settings), fallback_(vehicle) {
-  detail::validate_common(vehicle, settings);
+    : KinematicEstimator(vehicle, settings) {
   check_settings(fw_settings_table(), settings.fw, "estimators.fw");
   // |1 − T α |r|| < 1 for every accepted |r| (header): the gain must not destabilise the discrete observer.
   const double alpha = settings.fw.alpha, t = settings.period_s, limit = fw_max_stable_alpha(t);
@@ -34,32 +33,17 @@ KinematicObserver::KinematicObserver(const VehicleParams& vehicle, const Estimat
   }
 }
 
-void KinematicObserver::reset(const Measurement& first) {
-  state_(kVx) = std::isfinite(first.speed_mps) ? first.speed_mps : 0.0;
-  state_(kVy) = 0.0;
-  last_ = Estimate{};
-  last_.vx_mps = state_(kVx);
-}
+void KinematicObserver::reset(const Measurement& first) { state_ = start(first); }
 
 Estimate KinematicObserver::step(const Measurement& m) {
-  // 1. Invalid sample: hold.
-  if (!detail::valid_sample(m)) {
-    return detail::held_after_fault(last_);
-  }
-  Estimate out;
-  // 2. Low speed: β = vy/vx is not formed; v̂x follows the measured speed, v̂y is held.
-  if (m.speed_mps < settings_.min_speed_mps) {
-    state_(kVx) = m.speed_mps;
-    out.vx_mps = state_(kVx);
-    out.vy_mps = state_(kVy);
-    out.gates.set(GateReason::kLowSpeed);
-    last_ = out;
-    return out;
-  }
+  // 1. Invalid sample: hold. 2. Low speed: β not formed, v̂x = vx,m, v̂y held.
+  if (is_fault(m)) return held_after_fault();
+  if (below_min_speed(m)) return last_ = low_speed_estimate(m, state_);
   // 3. Emit x̂_k; innovation against the measured speed (C = [1 0]).
+  Estimate out;
   out.vx_mps = state_(kVx);
   out.vy_mps = state_(kVy);
-  out.beta_rad = state_(kVx) >= settings_.min_speed_mps ? std::atan(state_(kVy) / state_(kVx)) : 0.0;
+  out.beta_rad = sideslip_rad(state_);
   const double innovation = m.speed_mps - state_(kVx);
   const Eigen::Vector2d gain = fw_gain(settings_.fw.alpha, m.yaw_rate_rad_s);  // L
   // The speed innovation (no variance: an observer has no covariance); rejected while the fallback
@@ -76,13 +60,8 @@ Estimate KinematicObserver::step(const Measurement& m) {
     // Eqs (10)-(11) [C]: vy from the physical model while the kinematics cannot observe it.
     out.gates.set(GateReason::kLowYawFallback);
     speed.status = Innovation::Status::kRejected;
-    if (m.speed_mps >= fallback_.min_usable_speed_mps(t)) {
-      vy_next = fallback_.next_vy_mps(state_(kVy), r, m.speed_mps, m.steer_rad, t);
-    } else {
-      vy_next = state_(kVy);  // [A] too slow for the discretised fallback: hold
-      out.gates.set(GateReason::kLowSpeed);
-    }
-    state_(kVx) = settings_.gated_speed == EstimatorSettings::GatedSpeed::kMeasured ? m.speed_mps : vx_next;
+    vy_next = fallback_vy_mps(state_(kVy), m, out);
+    state_(kVx) = gated_vx_mps(vx_next, m);
   } else {
     state_(kVx) = vx_next;
   }

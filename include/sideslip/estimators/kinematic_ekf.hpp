@@ -10,7 +10,8 @@
 // Q = diag(σr², σa², σa²) per sample (paper sensor noise: σr = 0.2 deg/s, σa = 0.06 m/s²).
 //
 // Filter (21)-(24) (docs/paper_equations.md, "Kinematic EKF"), the current-estimator form of Franklin,
-// Powell & Workman (default), H = [1 0]:
+// Powell & Workman (default), H = [1 0]; steps 1-2 and the fallback are the kinematic estimators' own
+// (kinematic_estimator.hpp):
 //   1. A sample with a non-finite field: hold x̄, M, flag fault.
 //   2. vx,t < min_speed_mps: β̂ = 0, v̄x = vx,t, v̄y and M held (flag low_speed, gated).
 //   3. S = H M_k Hᵀ + R (checked positive and finite, else no update: gated)
@@ -30,10 +31,8 @@
 #include <Eigen/Core>
 #include <string_view>
 
-#include "sideslip/estimators/estimator.hpp"
 #include "sideslip/estimators/estimator_settings.hpp"
-#include "sideslip/estimators/low_yaw_fallback.hpp"
-#include "sideslip/vehicle.hpp"
+#include "sideslip/estimators/kinematic_estimator.hpp"
 
 namespace sideslip {
 
@@ -53,7 +52,7 @@ Eigen::Matrix<double, 2, 3> ekf_noise_input(const Eigen::Vector2d& state, double
 // Q = diag(σr², σa², σa²).
 Eigen::Matrix3d ekf_process_noise(const EkfSettings& settings);
 
-class KinematicEkf final : public Estimator {
+class KinematicEkf final : public KinematicEstimator {
  public:
   // Throws InputError naming the setting (noise levels, P0, period, thresholds) or the vehicle key.
   KinematicEkf(const VehicleParams& vehicle, const EstimatorSettings& settings);
@@ -61,16 +60,12 @@ class KinematicEkf final : public Estimator {
   std::string_view id() const override { return "ekf"; }
   void reset(const Measurement& first) override;
   Estimate step(const Measurement& m) override;
-  RecordLayout record_layout() const override { return {.innovations = {true, false, false}, .states = {}}; }
 
  private:
-  EstimatorSettings settings_;
-  LowYawFallback fallback_;
   Eigen::Matrix3d process_noise_;                               // Q
   double speed_variance_mps2_;                                  // R
   Eigen::Vector2d prior_state_ = Eigen::Vector2d::Zero();       // x̄_k
   Eigen::Matrix2d prior_covariance_ = Eigen::Matrix2d::Zero();  // M_k
-  Estimate last_{};
 };
 
 }  // namespace sideslip

@@ -10,7 +10,8 @@
 // [A] During the fallback v̂x keeps its observer equation (settings.gated_speed = kinematic, default) or
 //     is set to the measured speed (gated_speed = measured).
 //
-// Update, step(m_k) (forward rectangular rule at T):
+// Update, step(m_k) (forward rectangular rule at T); steps 1-2 and the fallback are the kinematic
+// estimators' own (kinematic_estimator.hpp):
 //   1. A sample with a non-finite field: hold the state, flag fault.
 //   2. vx,m < min_speed_mps: β̂ = 0, v̂x = vx,m, v̂y held (flag low_speed, gated).
 //   3. Emit x̂_k; innovation e = y_k − v̂x,k.
@@ -21,10 +22,7 @@
 #include <Eigen/Core>
 #include <string_view>
 
-#include "sideslip/estimators/estimator.hpp"
-#include "sideslip/estimators/estimator_settings.hpp"
-#include "sideslip/estimators/low_yaw_fallback.hpp"
-#include "sideslip/vehicle.hpp"
+#include "sideslip/estimators/kinematic_estimator.hpp"
 
 namespace sideslip {
 
@@ -39,7 +37,7 @@ double fw_max_abs_yaw_rate_rad_s();
 // accepted |r| ≤ 10 rad/s iff 0 < α < 2 / (T · 10 rad/s). The bound, in 1 (α is dimensionless).
 double fw_max_stable_alpha(double period_s);
 
-class KinematicObserver final : public Estimator {
+class KinematicObserver final : public KinematicEstimator {
  public:
   // Throws InputError naming the setting (α, period, thresholds) or the vehicle key (fallback model).
   KinematicObserver(const VehicleParams& vehicle, const EstimatorSettings& settings);
@@ -47,13 +45,9 @@ class KinematicObserver final : public Estimator {
   std::string_view id() const override { return "fw"; }
   void reset(const Measurement& first) override;
   Estimate step(const Measurement& m) override;
-  RecordLayout record_layout() const override { return {.innovations = {true, false, false}, .states = {}}; }
 
  private:
-  EstimatorSettings settings_;
-  LowYawFallback fallback_;
   Eigen::Vector2d state_ = Eigen::Vector2d::Zero();  // x̂ = [vx, vy]
-  Estimate last_{};
 };
 
 }  // namespace sideslip
