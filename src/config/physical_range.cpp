@@ -10,14 +10,9 @@ void fail_physical_range(JsonObjectReader& r, std::string_view key, double v, do
                           unit.empty() ? "" : " ", unit));
 }
 
-double within_physical_range(JsonObjectReader& r, std::string_view key, std::string_view path, double v,
-                             std::span<const PhysicalRange> table) {
-  for (const PhysicalRange& range : table) {
-    if (range.path != path) continue;
-    if (!(v >= range.min && v <= range.max)) fail_physical_range(r, key, v, range.min, range.max, range.unit);
-    return v;
-  }
-  r.fail(key, "no physical range defined");  // a key added without its range
+double within_physical_range(JsonObjectReader& r, std::string_view key, double v, const PhysicalRange& range) {
+  if (!(v >= range.min && v <= range.max)) fail_physical_range(r, key, v, range.min, range.max, range.unit);
+  return v;
 }
 
 }  // namespace sideslip

@@ -18,77 +18,70 @@ namespace {
 // level (config/vehicle_json.cpp: a 50 kg microcar to a 100 t road train), far wider than any real
 // car, so that they reject only typos and overflows (1e300, 1e-300) before they reach the model as
 // an infinite load or a division by almost zero. configs/vehicles/README.md lists them.
-constexpr PhysicalRange kRanges[] = {
-    // paths below "simulation."
+using V = SimVehicle;
+// The body (keys directly below "simulation").
+constexpr PhysicalKey<V> kBodyKeys[] = {
     // A microcar's body about its own CG (≈ 50 kg × (1 m² + 1 m²)/12 ≈ 8) to a loaded road train.
-    {"roll_inertia_kgm2", 1.0, 2.0e6, "kg m2"},
-    {"pitch_inertia_kgm2", 1.0, 5.0e6, "kg m2"},
+    {"roll_inertia_kgm2", &V::roll_inertia_kgm2, {1.0, 2.0e6, "kg m2"}},
+    {"pitch_inertia_kgm2", &V::pitch_inertia_kgm2, {1.0, 5.0e6, "kg m2"}},
     // One wheel with tire, disc and driveline share: a 3 kg microcar wheel (≈ 0.05) to a truck's
     // twin wheels with its axle share (< 100).
-    {"wheel_spin_inertia_kgm2", 0.01, 200.0, "kg m2"},
+    {"wheel_spin_inertia_kgm2", &V::wheel_spin_inertia_kgm2, {0.01, 200.0, "kg m2"}},
     // The body outline: at least a track's width, at most 4 m (road limits are 2.55 m); the body
     // ends at most 30 m before or behind the CG (a road train is 53 m long).
-    {"width_m", 0.3, 4.0, "m"},
-    {"body_front_from_cg_m", 0.05, 30.0, "m"},
-    {"body_rear_from_cg_m", 0.05, 30.0, "m"},
+    {"width_m", &V::width_m, {0.3, 4.0, "m"}},
+    {"body_front_from_cg_m", &V::body_front_from_cg_m, {0.05, 30.0, "m"}},
+    {"body_rear_from_cg_m", &V::body_rear_from_cg_m, {0.05, 30.0, "m"}},
+};
+constexpr PhysicalKey<V> kSuspensionKeys[] = {
     // Roll centres from the ground (0, the usual floor of a swing axle) to the top of a 5 m body;
     // a pitch centre may be virtual, below the ground, as far as the body is high.
-    {"suspension.roll_centre_height_front_m", 0.0, 5.0, "m"},
-    {"suspension.roll_centre_height_rear_m", 0.0, 5.0, "m"},
-    {"suspension.pitch_centre_height_m", -5.0, 5.0, "m"},
+    {"roll_centre_height_front_m", &V::roll_centre_height_front_m, {0.0, 5.0, "m"}},
+    {"roll_centre_height_rear_m", &V::roll_centre_height_rear_m, {0.0, 5.0, "m"}},
     // Per axle, a microcar's soft springs (≈ 1 kN m/rad) to a heavy truck's (≈ 10 MN m/rad), with a
     // decade of margin each way; dampings from almost none to a truck's.
-    {"suspension.roll_stiffness_front_nm_per_rad", 100.0, 1.0e8, "N m/rad"},
-    {"suspension.roll_stiffness_rear_nm_per_rad", 100.0, 1.0e8, "N m/rad"},
-    {"suspension.roll_damping_front_nms_per_rad", 1.0, 1.0e7, "N m s/rad"},
-    {"suspension.roll_damping_rear_nms_per_rad", 1.0, 1.0e7, "N m s/rad"},
-    {"suspension.pitch_stiffness_nm_per_rad", 100.0, 1.0e8, "N m/rad"},
-    {"suspension.pitch_damping_nms_per_rad", 1.0, 1.0e7, "N m s/rad"},
+    {"roll_stiffness_front_nm_per_rad", &V::roll_stiffness_front_nm_per_rad, {100.0, 1.0e8, "N m/rad"}},
+    {"roll_stiffness_rear_nm_per_rad", &V::roll_stiffness_rear_nm_per_rad, {100.0, 1.0e8, "N m/rad"}},
+    {"roll_damping_front_nms_per_rad", &V::roll_damping_front_nms_per_rad, {1.0, 1.0e7, "N m s/rad"}},
+    {"roll_damping_rear_nms_per_rad", &V::roll_damping_rear_nms_per_rad, {1.0, 1.0e7, "N m s/rad"}},
+    {"pitch_centre_height_m", &V::pitch_centre_height_m, {-5.0, 5.0, "m"}},
+    {"pitch_stiffness_nm_per_rad", &V::pitch_stiffness_nm_per_rad, {100.0, 1.0e8, "N m/rad"}},
+    {"pitch_damping_nms_per_rad", &V::pitch_damping_nms_per_rad, {1.0, 1.0e7, "N m s/rad"}},
     // The lag divides the load-transfer states' derivatives: below 1 ms it is faster than the
     // coarsest integration step resolves (RK4 needs step/lag < 2.78), above 1 s slower than any
     // tire or suspension response.
-    {"suspension.load_transfer_lag_s", 0.001, 1.0, "s"},
-    // Tires (Pacejka 2006, ch. 4): Kκ/Fz is 12-20 for car tires; E < 1 keeps a peak (checked below)
-    // and no published set goes below -10; Fz0 of a small to a truck tire; the load degression pD of
-    // real tires is -0.3 to 0 (the peak force is floored at 10 % of µ Fz).
-    {"tire.slip_stiffness_per_load", 1.0, 100.0, ""},
-    {"tire.curvature_lateral", -10.0, 1.0, ""},
-    {"tire.curvature_longitudinal", -10.0, 1.0, ""},
-    {"tire.nominal_load_n", 100.0, 2.0e5, "N"},
-    // c2, the load of the largest cornering stiffness: beyond a tire's rated load (a small car tire
-    // ≈ 4 kN, a truck's ≈ 40 kN), within the range of Fz0.
-    {"tire.cornering_stiffness_peak_load_n", 100.0, 2.0e5, "N"},
-    // An axle's cornering stiffness from a tire fit: the range of the top-level keys (vehicle_json.cpp).
-    {"tire.axle_cornering_stiffness_front_n_per_rad", 500.0, 1.0e7, "N/rad"},
-    {"tire.axle_cornering_stiffness_rear_n_per_rad", 500.0, 1.0e7, "N/rad"},
-    {"tire.friction_load_sensitivity", -1.0, 1.0, ""},
-    {"tire.stiffness_friction_exponent", sim::kStiffnessFrictionExponentBounds.min,
-     sim::kStiffnessFrictionExponentBounds.max, ""},
-    // At the wheels: a 1 kW quadricycle to a 10 MW mining haul truck; torques up to 1 MN m (a truck
-    // in its lowest gear is ≈ 100 kN m).
-    {"drivetrain.max_drive_torque_nm", 10.0, 1.0e6, "N m"},
-    {"drivetrain.max_drive_power_w", 1000.0, 1.0e7, "W"},
-    {"drivetrain.max_brake_torque_nm", 10.0, 1.0e6, "N m"},
-    {"drivetrain.brake_share_front", 0.0, 1.0, ""},
-    // Cd·A of nothing (0: no drag) to a truck with trailer (≈ 10 m²); air from 5 km altitude
-    // (0.74) to -40 °C at sea level (1.51), with margin; rolling resistance up to loose sand.
-    {"resistance.drag_area_m2", 0.0, 20.0, "m2"},
-    {"resistance.air_density_kg_m3", 0.3, 2.0, "kg/m3"},
-    {"resistance.rolling_resistance_coefficient", 0.0, 0.5, ""},
+    {"load_transfer_lag_s", &V::load_transfer_lag_s, {0.001, 1.0, "s"}},
 };
-
-double checked(JsonObjectReader& r, std::string_view key, double v) {
-  const std::string path = r.key_path(key);
-  constexpr std::string_view kSection = "simulation.";
-  const std::string_view below =
-      std::string_view(path).starts_with(kSection) ? std::string_view(path).substr(kSection.size()) : path;
-  return within_physical_range(r, key, below, v, kRanges);
-}
-
-double in_range(JsonObjectReader& r, std::string_view key) { return checked(r, key, r.number(key)); }
-double in_range_or(JsonObjectReader& r, std::string_view key, double fallback) {
-  return checked(r, key, r.number_or(key, fallback));
-}
+// Tires (Pacejka 2006, ch. 4): Kκ/Fz is 12-20 for car tires; E < 1 keeps a peak (checked below)
+// and no published set goes below -10; Fz0 of a small to a truck tire; the load degression pD of
+// real tires is -0.3 to 0 (the peak force is floored at 10 % of µ Fz).
+constexpr PhysicalKey<TireParams> kTireKeys[] = {
+    {"slip_stiffness_per_load", &TireParams::slip_stiffness_per_load, {1.0, 100.0, ""}},
+    {"curvature_lateral", &TireParams::curvature_lateral, {-10.0, 1.0, ""}},
+    {"curvature_longitudinal", &TireParams::curvature_longitudinal, {-10.0, 1.0, ""}},
+    {"nominal_load_n", &TireParams::nominal_load_n, {100.0, 2.0e5, "N"}},
+    {"friction_load_sensitivity", &TireParams::friction_load_sensitivity, {-1.0, 1.0, ""}},
+};
+// Optional tire keys. c2, the load of the largest cornering stiffness: beyond a tire's rated load (a
+// small car tire ≈ 4 kN, a truck's ≈ 40 kN), within the range of Fz0.
+constexpr PhysicalRange kStiffnessFrictionExponentRange{sim::kStiffnessFrictionExponentBounds.min,
+                                                        sim::kStiffnessFrictionExponentBounds.max, ""};
+constexpr PhysicalRange kPeakLoadRange{100.0, 2.0e5, "N"};
+// At the wheels: a 1 kW quadricycle to a 10 MW mining haul truck; torques up to 1 MN m (a truck
+// in its lowest gear is ≈ 100 kN m).
+constexpr PhysicalKey<V> kDrivetrainKeys[] = {
+    {"max_drive_torque_nm", &V::max_drive_torque_nm, {10.0, 1.0e6, "N m"}},
+    {"max_drive_power_w", &V::max_drive_power_w, {1000.0, 1.0e7, "W"}},
+    {"max_brake_torque_nm", &V::max_brake_torque_nm, {10.0, 1.0e6, "N m"}},
+    {"brake_share_front", &V::brake_share_front, {0.0, 1.0, ""}},
+};
+// Cd·A of nothing (0: no drag) to a truck with trailer (≈ 10 m²); air from 5 km altitude
+// (0.74) to -40 °C at sea level (1.51), with margin; rolling resistance up to loose sand.
+constexpr PhysicalKey<V> kResistanceKeys[] = {
+    {"drag_area_m2", &V::drag_area_m2, {0.0, 20.0, "m2"}},
+    {"air_density_kg_m3", &V::air_density_kg_m3, {0.3, 2.0, "kg/m3"}},
+    {"rolling_resistance_coefficient", &V::rolling_resistance_coefficient, {0.0, 0.5, ""}},
+};
 
 // The checks that join several keys. The sprung-mass CG height follows from m h = ms hs + mu rw
 // (sim_vehicle.hpp) and must lie where the top-level cg_height_m may. The body must stand on its
@@ -145,40 +138,24 @@ SimVehicle sim_vehicle_from_file(const VehicleFile& file, const std::string& sou
            fmt::format("{} is outside the physical range, 0.3 x mass_kg = {} kg to less than mass_kg = {} kg",
                        v.sprung_mass_kg, min_sprung_kg, v.nominal.mass_kg));
   }
-  v.roll_inertia_kgm2 = in_range(r, "roll_inertia_kgm2");
-  v.pitch_inertia_kgm2 = in_range(r, "pitch_inertia_kgm2");
-  v.wheel_spin_inertia_kgm2 = in_range(r, "wheel_spin_inertia_kgm2");
-  v.width_m = in_range(r, "width_m");
-  v.body_front_from_cg_m = in_range(r, "body_front_from_cg_m");
-  v.body_rear_from_cg_m = in_range(r, "body_rear_from_cg_m");
+  read_physical_keys<V>(r, kBodyKeys, v);
 
   {
     auto s = r.object("suspension");
     if (!s) r.fail("suspension", "missing");
-    v.roll_centre_height_front_m = in_range(*s, "roll_centre_height_front_m");
-    v.roll_centre_height_rear_m = in_range(*s, "roll_centre_height_rear_m");
-    v.roll_stiffness_front_nm_per_rad = in_range(*s, "roll_stiffness_front_nm_per_rad");
-    v.roll_stiffness_rear_nm_per_rad = in_range(*s, "roll_stiffness_rear_nm_per_rad");
-    v.roll_damping_front_nms_per_rad = in_range(*s, "roll_damping_front_nms_per_rad");
-    v.roll_damping_rear_nms_per_rad = in_range(*s, "roll_damping_rear_nms_per_rad");
-    v.pitch_centre_height_m = in_range(*s, "pitch_centre_height_m");
-    v.pitch_stiffness_nm_per_rad = in_range(*s, "pitch_stiffness_nm_per_rad");
-    v.pitch_damping_nms_per_rad = in_range(*s, "pitch_damping_nms_per_rad");
-    v.load_transfer_lag_s = in_range(*s, "load_transfer_lag_s");
+    read_physical_keys<V>(*s, kSuspensionKeys, v);
     s->finish();
   }
   {
     auto t = r.object("tire");
     if (!t) r.fail("tire", "missing");
-    v.tire.slip_stiffness_per_load = in_range(*t, "slip_stiffness_per_load");
+    read_physical_keys<TireParams>(*t, kTireKeys, v.tire);
     v.tire.shape_lateral = t->number("shape_lateral");
-    v.tire.curvature_lateral = in_range(*t, "curvature_lateral");
     v.tire.shape_longitudinal = t->number("shape_longitudinal");
-    v.tire.curvature_longitudinal = in_range(*t, "curvature_longitudinal");
-    v.tire.nominal_load_n = in_range(*t, "nominal_load_n");
-    v.tire.friction_load_sensitivity = in_range(*t, "friction_load_sensitivity");
     // Optional: friction dependence of the slip stiffnesses (tire.hpp), default off.
-    v.tire.stiffness_friction_exponent = in_range_or(*t, "stiffness_friction_exponent", 0.0);
+    v.tire.stiffness_friction_exponent = within_physical_range(
+        *t, "stiffness_friction_exponent", t->number_or("stiffness_friction_exponent", 0.0),
+        kStiffnessFrictionExponentRange);
     v.tire.reference_friction = t->number_or("reference_friction", 0.85);
     if (const std::string why = out_of_bounds(v.tire.reference_friction, sim::kFrictionBounds); !why.empty())
       t->fail("reference_friction", why);
@@ -199,14 +176,17 @@ SimVehicle sim_vehicle_from_file(const VehicleFile& file, const std::string& sou
     // front's.
     if (t->has("cornering_stiffness_peak_load_n")) {
       v.rear_tire.separate = true;
-      v.tire.cornering_stiffness_c2_n = in_range(*t, "cornering_stiffness_peak_load_n");
+      v.tire.cornering_stiffness_c2_n = within_physical_range(
+          *t, "cornering_stiffness_peak_load_n", t->number("cornering_stiffness_peak_load_n"), kPeakLoadRange);
       v.rear_tire.shape_lateral = t->number_or("rear_shape_lateral", v.tire.shape_lateral);
       if (!(v.rear_tire.shape_lateral > 1.0 && v.rear_tire.shape_lateral < 2.0))
         t->fail("rear_shape_lateral", "must be in (1, 2)");
       v.rear_tire.curvature_lateral = t->number_or("rear_curvature_lateral", v.tire.curvature_lateral);
       if (!(v.rear_tire.curvature_lateral < 1.0 && v.rear_tire.curvature_lateral >= -10.0))
         t->fail("rear_curvature_lateral", "must be in [-10, 1) (E = 1 has no peak)");
-      const auto fitted = [&](const char* key) { return t->has(key) ? in_range(*t, key) : 0.0; };
+      const auto fitted = [&](const char* key) {
+        return t->has(key) ? within_physical_range(*t, key, t->number(key), kAxleCorneringStiffnessRange) : 0.0;
+      };
       v.rear_tire.axle_stiffness_front_n_per_rad = fitted("axle_cornering_stiffness_front_n_per_rad");
       v.rear_tire.axle_stiffness_rear_n_per_rad = fitted("axle_cornering_stiffness_rear_n_per_rad");
     } else {
@@ -232,24 +212,23 @@ SimVehicle sim_vehicle_from_file(const VehicleFile& file, const std::string& sou
     } else {
       d->fail("driven_axle", fmt::format("'{}' is not one of front, rear, all", axle));
     }
-    v.max_drive_torque_nm = in_range(*d, "max_drive_torque_nm");
-    v.max_drive_power_w = in_range(*d, "max_drive_power_w");
-    v.max_brake_torque_nm = in_range(*d, "max_brake_torque_nm");
-    v.brake_share_front = in_range(*d, "brake_share_front");
+    read_physical_keys<V>(*d, kDrivetrainKeys, v);
     d->finish();
   }
   {
     auto a = r.object("resistance");
     if (!a) r.fail("resistance", "missing");
-    v.drag_area_m2 = in_range(*a, "drag_area_m2");
-    v.air_density_kg_m3 = in_range(*a, "air_density_kg_m3");
-    v.rolling_resistance_coefficient = in_range(*a, "rolling_resistance_coefficient");
+    read_physical_keys<V>(*a, kResistanceKeys, v);
     a->finish();
   }
   r.finish();
   check_body_geometry(v, source);
   fit_cornering_stiffness(v, source);
   return v;
+}
+
+SimVehiclePhysicalKeys sim_vehicle_physical_keys() {
+  return {kBodyKeys, kSuspensionKeys, kTireKeys, kDrivetrainKeys, kResistanceKeys};
 }
 
 SimVehicle load_sim_vehicle(const std::string& path) {

@@ -3,8 +3,9 @@
 // configs/vehicles/README.md):
 // wide enough for a 50 kg microcar and a 100 t road train, so that it rejects only typos and overflows
 // (1e300, 1e-300) before they reach a model as an infinite load or a division by almost zero. The
-// top-level keys (vehicle_json.cpp) and the simulator's section (sim_vehicle_json.cpp) each keep a
-// table of these; the check and its message are one.
+// top-level keys (vehicle_json.cpp) and each object of the simulator's section (sim_vehicle_json.cpp)
+// are one table of PhysicalKey rows: key, member and range written once, read by read_physical_keys;
+// the check and its message are one.
 #include <span>
 #include <string_view>
 
@@ -13,18 +14,33 @@
 namespace sideslip {
 
 struct PhysicalRange {
-  std::string_view path;  // the key's path below the table's section ("mass_kg", "suspension.roll_…")
   double min, max;
   std::string_view unit;  // for the message, "" for a pure number
+};
+
+// An axle's cornering stiffness, the top-level keys' and a tire fit's (simulation.tire.axle_…).
+inline constexpr PhysicalRange kAxleCorneringStiffnessRange{500.0, 1.0e7, "N/rad"};
+
+// A required number key of an object, the member of S it sets, and its range.
+template <typename S>
+struct PhysicalKey {
+  std::string_view key;
+  double S::*member;
+  PhysicalRange range;
 };
 
 // InputError through r.fail(key, "V is outside the physical range of a road vehicle, MIN to MAX UNIT").
 [[noreturn]] void fail_physical_range(JsonObjectReader& r, std::string_view key, double v, double min,
                                       double max, std::string_view unit);
 
-// `v` when it lies in the range of `table`'s entry for `path`; otherwise fail_physical_range. A path
-// without an entry is an error too ("no physical range defined": a key added without its range).
-double within_physical_range(JsonObjectReader& r, std::string_view key, std::string_view path, double v,
-                             std::span<const PhysicalRange> table);
+// `v` when it lies in `range`; otherwise fail_physical_range.
+double within_physical_range(JsonObjectReader& r, std::string_view key, double v, const PhysicalRange& range);
+
+// Every key of `keys` read from `r` into `s`, in the table's order: InputError naming the key when it
+// is missing, not a number, or outside its range.
+template <typename S>
+void read_physical_keys(JsonObjectReader& r, std::span<const PhysicalKey<S>> keys, S& s) {
+  for (const PhysicalKey<S>& k : keys) s.*k.member = within_physical_range(r, k.key, r.number(k.key), k.range);
+}
 
 }  // namespace sideslip
