@@ -13,20 +13,12 @@
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/formats/json_reader.hpp"
+#include "support/io_test_support.hpp"
 
 namespace sideslip {
 namespace {
 
 const std::string kShippedVehicle = std::string(SIDESLIP_SOURCE_DIR) + "/configs/vehicles/big_suv.json";
-
-std::string physical_error_of(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // A value inside the range next to `current` (which the file holds), so that the checks across keys
 // still pass.
@@ -46,7 +38,7 @@ TEST(PhysicalKeys, TopLevelRowsSetTheirMemberAndKeepTheirRange) {
     j[key] = v;
     EXPECT_EQ(vehicle_from_json(j, "v.json").params.*k.member, v) << key;
     j[key] = std::nextafter(k.range.max, INFINITY);
-    EXPECT_NE(physical_error_of([&] { vehicle_from_json(j, "v.json"); })
+    EXPECT_NE(test::error_of([&] { vehicle_from_json(j, "v.json"); })
                   .find(fmt::format("v.json: key '{}': {} is outside the physical range of a road vehicle, {} to {}",
                                     key, j[key].get<double>(), k.range.min, k.range.max)),
               std::string::npos)
@@ -74,7 +66,7 @@ void expect_section_rows(const std::string& section, std::span<const PhysicalKey
     EXPECT_EQ(member_of(read).*k.member, v) << path;
     value = std::nextafter(k.range.min, -INFINITY);
     const std::string dotted = section.empty() ? key : section + "." + key;
-    EXPECT_NE(physical_error_of([&] { sim::sim_vehicle_from_file(file, "v.json"); })
+    EXPECT_NE(test::error_of([&] { sim::sim_vehicle_from_file(file, "v.json"); })
                   .find(fmt::format("key 'simulation.{}': {} is outside the physical range", dotted, value.get<double>())),
               std::string::npos)
         << path;

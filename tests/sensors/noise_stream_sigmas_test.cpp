@@ -11,27 +11,10 @@
 
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
+#include "sensor_test_support.hpp"
 
 namespace sideslip {
 namespace {
-
-// A smooth truth at 25 Hz with every signal distinct, so that a jittered sample instant shows.
-Trace varying_truth() {
-  Trace t;
-  t.source = "truth";
-  for (int k = 0; k < 50; ++k) {
-    const double time = 0.04 * k;
-    t.time_s.push_back(time);
-    t.vx_mps.push_back(20.0 + std::sin(0.9 * time));
-    t.vy_mps.push_back(0.1);
-    t.beta_rad.push_back(0.005);
-    t.yaw_rate_rad_s.push_back(0.3 * std::sin(time));
-    t.ax_mps2.push_back(0.4 * std::cos(0.7 * time));
-    t.ay_mps2.push_back(3.0 * std::sin(time));
-    t.steer_rad.push_back(0.02 * std::sin(1.3 * time));
-  }
-  return t;
-}
 
 bool same_readings(const std::vector<Measurement>& a, const std::vector<Measurement>& b) {
   if (a.size() != b.size()) return false;
@@ -47,7 +30,7 @@ TEST(NoiseStreamSigmas, ListsExactlyTheSettingsWhoseReadingsDependOnTheSeed) {
   // WHEN the same truth is measured with two seeds THEN the readings differ exactly for the settings
   // kNoiseStreamSigmas lists (biases, latencies, quantization steps and the radius scale are
   // deterministic).
-  const Trace truth = varying_truth();
+  const Trace truth = smooth_truth(50);
   VehicleParams vehicle;
   vehicle.wheel_radius_m = 0.38;
   std::set<std::string> seed_dependent, listed;

@@ -6,33 +6,12 @@
 #include "sideslip/error.hpp"
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/units.hpp"
+#include "sensor_test_support.hpp"
 
 namespace sideslip {
 namespace {
 
-constexpr double kPeriod_s = 0.04;
-
-// A smooth truth at T with every signal distinct, so that a wrong channel shows.
-Trace truth(std::size_t n, bool sprung_mass = false) {
-  Trace t;
-  t.source = "truth";
-  for (std::size_t k = 0; k < n; ++k) {
-    const double time = kPeriod_s * static_cast<double>(k);
-    t.time_s.push_back(time);
-    t.vx_mps.push_back(20.0 + 0.5 * std::sin(0.3 * time));
-    t.vy_mps.push_back(0.1);
-    t.beta_rad.push_back(0.005);
-    t.yaw_rate_rad_s.push_back(0.3 * std::sin(time));
-    t.ax_mps2.push_back(0.4 * std::cos(0.7 * time));
-    t.ay_mps2.push_back(3.0 * std::sin(time));
-    t.steer_rad.push_back(0.02 * std::sin(1.3 * time));
-    if (sprung_mass) {
-      t.ax_sm_mps2.push_back(t.ax_mps2.back() - 0.1);
-      t.ay_sm_mps2.push_back(1.08 * t.ay_mps2.back());
-    }
-  }
-  return t;
-}
+constexpr double kPeriod_s = kSmoothTruthPeriod_s;
 
 VehicleParams vehicle() {
   VehicleParams v;
@@ -46,7 +25,7 @@ TEST(SensorImperfections, DefaultsAreOffAndLeaveThePaperStreamUnchanged) {
   const SensorSettings s = paper_sensor_settings();
   EXPECT_EQ(s.sample_time_jitter_s, 0.0);
   EXPECT_EQ(s.accelerometer_source, AccelerometerSource::kCg);
-  const Trace t = truth(10);
+  const Trace t = smooth_truth(10);
   const auto m = make_measurements(t, s, vehicle(), 1, 0);
   EXPECT_NEAR(units::rad_to_deg(m[0].yaw_rate_rad_s - t.yaw_rate_rad_s[0]), -0.065411771274226219, 1e-12);
 }
@@ -57,7 +36,7 @@ TEST(SensorImperfections, DriftVarianceGrowsLinearlyWithTime) {
   SensorSettings s = no_noise_sensor_settings();
   const double sigma = 0.05;
   s.ay_drift_mps2_sqrt_s = sigma;
-  const Trace t = truth(201);  // 0 .. 8 s
+  const Trace t = smooth_truth(201);  // 0 .. 8 s
   const std::size_t runs = 2000;
   const std::size_t at[] = {50, 100, 200};
   double sum2[3] = {0, 0, 0}, sum[3] = {0, 0, 0};
@@ -82,7 +61,7 @@ TEST(SensorImperfections, DriftIncrementsAreIndependent) {
   // Independent increments: Cov(d(t1), d(t2)) = σ² min(t1, t2), so Corr(d(4 s), d(8 s)) = √(1/2).
   SensorSettings s = no_noise_sensor_settings();
   s.yaw_rate_drift_rad_s_sqrt_s = 0.01;
-  const Trace t = truth(201);
+  const Trace t = smooth_truth(201);
   const std::size_t runs = 2000;
   double s11 = 0, s22 = 0, s12 = 0;
   for (std::size_t run = 0; run < runs; ++run) {
@@ -102,7 +81,7 @@ TEST(SensorImperfections, DelayOfNSamplesShiftsTheStreamExactly) {
   s.yaw_rate_latency_s = 3 * kPeriod_s;
   s.ay_latency_s = 1 * kPeriod_s;
   s.speed_latency_s = 5 * kPeriod_s;
-  const Trace t = truth(60);
+  const Trace t = smooth_truth(60);
   const auto m = make_measurements(t, s, vehicle(), 1, 0);
   for (std::size_t k = 0; k < m.size(); ++k) {
     EXPECT_EQ(m[k].yaw_rate_rad_s, t.yaw_rate_rad_s[k >= 3 ? k - 3 : 0]) << k;  // first value repeats
@@ -116,7 +95,7 @@ TEST(SensorImperfections, DelayOfNSamplesShiftsTheStreamExactly) {
 
 TEST(SensorImperfections, FractionalDelayInterpolatesLinearly) {
   // Half a sample on a signal that is linear in time: exactly the value half a step earlier.
-  Trace t = truth(40);
+  Trace t = smooth_truth(40);
   for (std::size_t k = 0; k < t.size(); ++k) t.steer_rad[k] = 0.001 * t.time_s[k] + 0.002;
   SensorSettings s = no_noise_sensor_settings();
   s.steer_latency_s = 0.5 * kPeriod_s;
@@ -133,7 +112,7 @@ TEST(SensorImperfections, QuantizedValuesAreMultiplesOfTheStepAndWithinHalfAStep
   s.ay_quantization_mps2 = 0.05;
   s.steer_quantization_rad = units::deg_to_rad(0.05);
   s.speed_quantization_mps = 0.1;
-  const Trace t = truth(300);
+  const Trace t = smooth_truth(300);
   const auto fine = make_measurements(t, paper_sensor_settings(), vehicle(), 1, 0);
   const auto m = make_measurements(t, s, vehicle(), 1, 0);
   const auto check = [](double q, double raw, double step) {
@@ -157,7 +136,7 @@ TEST(SensorImperfections, JitterReadsTheTruthAtTheJitteredInstant) {
   // On signals linear in time, reading at t + j gives truth + slope·j exactly (interpolation is exact),
   // so the implied jitter j = (reading − truth)/slope is the same for every channel, has the stated σ
   // and is clamped to the trace.
-  Trace t = truth(5001);
+  Trace t = smooth_truth(5001);
   for (std::size_t k = 0; k < t.size(); ++k) {
     t.yaw_rate_rad_s[k] = 0.01 * t.time_s[k];
     t.ay_mps2[k] = -0.2 * t.time_s[k] + 1.0;
@@ -183,7 +162,7 @@ TEST(SensorImperfections, SprungMassAccelerometersReadAxSmAndAySm) {
   SensorSettings s = no_noise_sensor_settings();
   s.accelerometer_source = AccelerometerSource::kSprungMass;
   s.ay_bias_mps2 = 0.2;
-  const Trace t = truth(30, true);
+  const Trace t = smooth_truth(30, true);
   const auto m = make_measurements(t, s, vehicle(), 1, 0);
   for (std::size_t k = 0; k < m.size(); ++k) {
     EXPECT_EQ(m[k].ax_mps2, t.ax_sm_mps2[k]);
@@ -196,7 +175,7 @@ TEST(SensorImperfections, SprungMassWithoutTheColumnsIsAClearInputError) {
   SensorSettings s = paper_sensor_settings();
   s.accelerometer_source = AccelerometerSource::kSprungMass;
   try {
-    make_measurements(truth(10, false), s, vehicle(), 1, 0);
+    make_measurements(smooth_truth(10, false), s, vehicle(), 1, 0);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("Ax_SM"), std::string::npos) << e.what();
@@ -210,7 +189,7 @@ TEST(SensorImperfections, NewStreamsDoNotShiftTheOldOnes) {
   SensorSettings base = paper_sensor_settings();
   SensorSettings drifting = base;
   drifting.ax_drift_mps2_sqrt_s = 0.1;
-  const Trace t = truth(100);
+  const Trace t = smooth_truth(100);
   const auto a = make_measurements(t, base, vehicle(), 1, 0);
   const auto b = make_measurements(t, drifting, vehicle(), 1, 0);
   for (std::size_t k = 0; k < t.size(); ++k) {
