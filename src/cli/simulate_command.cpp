@@ -65,6 +65,18 @@ double flag_within(double value, const SettingBounds& bounds, const char* flag) 
   return value;
 }
 
+// The simulator's options both modes take (ReplayRequest, SimulationRequest): the steps, the
+// accelerometer terms and the stiffness exponent, checked against its bounds.
+template <typename Request>
+void set_simulator_options(const SimulateArgs& args, Request& request) {
+  request.output_step_s = args.output_step_s;
+  request.integration_step_s = args.integration_step_s;
+  request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
+  if (args.stiffness_friction_exponent_given)
+    request.stiffness_friction_exponent = flag_within(
+        args.stiffness_friction_exponent, sim::kStiffnessFrictionExponentBounds, "--stiffness-friction-exponent");
+}
+
 // The flags that belong to one mode only: the one given in the other mode is named.
 void check_mode_flags(const SimulateArgs& args) {
   const bool replaying = !args.replay.empty();
@@ -109,12 +121,7 @@ void run_replay(const SimulateArgs& args) {
   if (args.to_s) request.window.end_s = *args.to_s;
   request.window_what = args.from_s || args.to_s ? "--from/--to" : "key 'window'";
   request.surface = sim::surface_from_name(args.mu, "--mu");
-  request.output_step_s = args.output_step_s;
-  request.integration_step_s = args.integration_step_s;
-  request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
-  if (args.stiffness_friction_exponent_given)
-    request.stiffness_friction_exponent = flag_within(
-        args.stiffness_friction_exponent, sim::kStiffnessFrictionExponentBounds, "--stiffness-friction-exponent");
+  set_simulator_options(args, request);
   std::vector<std::string> inputs = {request.log.path, request.vehicle};
   if (args.config) inputs.push_back(config_path);
   check_output_targets(std::vector<std::string>{args.output}, inputs);
@@ -165,12 +172,7 @@ void run_simulate(const SimulateArgs& args) {
   request.mu_left = surface.mu_left;
   request.mu_right = surface.mu_right;
   request.speed_kmh = args.speed_kmh;
-  request.output_step_s = args.output_step_s;
-  request.integration_step_s = args.integration_step_s;
-  request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
-  if (args.stiffness_friction_exponent_given)
-    request.stiffness_friction_exponent = flag_within(
-        args.stiffness_friction_exponent, sim::kStiffnessFrictionExponentBounds, "--stiffness-friction-exponent");
+  set_simulator_options(args, request);
   const SimulationNames names;  // the flags' names, no prefix
   const SimulatedTruth simulated = simulate(request, request.vehicle, names);
   const sim::SimulationResult& result = simulated.result;
