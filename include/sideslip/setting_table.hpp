@@ -53,7 +53,9 @@ inline constexpr SettingBounds kAnyNumber{};
 inline constexpr SettingBounds kPositive{0.0, kInfinity, true, false};
 inline constexpr SettingBounds kNonNegative{0.0, kInfinity, false, false};
 
-enum class SettingKind { kNumber, kFlag, kChoice };
+// kPath: a file the setting names (a relative path looked up as the config's other paths are,
+// formats/json_reader.hpp); "" is the key left out, so it is neither written nor admitted as a value.
+enum class SettingKind { kNumber, kFlag, kChoice, kPath };
 // How the file writes a number: as held, or in degrees for a member held in radians (SI inside).
 enum class SettingScale { kAsHeld, kDegrees };
 
@@ -76,6 +78,7 @@ struct SettingField {
   SettingScale scale = SettingScale::kAsHeld;
   SettingBounds bounds = {};
   std::string_view doc = {};
+  std::string S::*path = nullptr;  // kPath
 };
 
 template <typename S>
@@ -94,6 +97,11 @@ constexpr SettingField<S> degree_setting(std::string_view key, double S::*member
 template <typename S>
 constexpr SettingField<S> flag_setting(std::string_view key, bool S::*member, std::string_view doc) {
   return {key, SettingKind::kFlag, nullptr, member, {}, {}, SettingScale::kAsHeld, {}, doc};
+}
+
+template <typename S>
+constexpr SettingField<S> path_setting(std::string_view key, std::string S::*member, std::string_view doc) {
+  return {key, SettingKind::kPath, nullptr, nullptr, {}, "path", SettingScale::kAsHeld, {}, doc, member};
 }
 
 namespace detail {

@@ -50,6 +50,10 @@ std::vector<std::string> sweep_input_files(const std::string& config_path, const
       if (!c.simulate->vehicle.empty()) files.push_back(c.simulate->vehicle);
       if (!c.simulate->maneuver_config.empty()) files.push_back(c.simulate->maneuver_config);
     }
+    if (c.replay) {
+      files.push_back(c.replay->file);
+      if (!c.replay->vehicle.empty()) files.push_back(c.replay->vehicle);
+    }
   }
   return files;
 }
@@ -74,6 +78,7 @@ std::vector<std::string> sweep_vehicle_files(const SweepConfig& config) {
     for (const std::size_t g : points) {
       add(scenario_run_config(config, c, g).vehicle_path);
       if (const auto sim = scenario_simulation(config, c, g); sim && !sim->vehicle.empty()) add(sim->vehicle);
+      if (const auto& replay = config.cases[c].replay; replay && !replay->vehicle.empty()) add(replay->vehicle);
     }
   }
   return files;

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <set>
 
+#include "sideslip/config/replay_case_settings_table.hpp"
+#include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/formats/data_files.hpp"
 #include "sideslip/formats/json_reader.hpp"
@@ -34,6 +36,14 @@ nlohmann::json nested_object(const std::string& dotted_key, const nlohmann::json
   return j;
 }
 
+// The steps checked as a simulated case's are: the step alone here, against the log's length by the run.
+void check_simulation_steps(JsonObjectReader& r, double integration_step_s, double output_step_s) {
+  if (const std::string why = sim::integration_step_problem(integration_step_s, 0.0); !why.empty())
+    r.fail("integration_step_s", why);
+  if (const std::string why = sim::output_step_problem(output_step_s, integration_step_s); !why.empty())
+    r.fail("output_step_s", why);
+}
+
 double positive_in(JsonObjectReader& r, std::string_view key, double fallback, double upper) {
   const double v = r.positive_number_or(key, fallback);
   if (v > upper) r.fail(key, fmt::format("must be <= {} (got {})", upper, v));
@@ -59,10 +69,7 @@ SimulatedCase simulated_case_from_json(JsonObjectReader& r) {
   s.output_step_s = r.positive_number_or("output_step_s", s.output_step_s);
   s.integration_step_s = r.positive_number_or("integration_step_s", s.integration_step_s);
   // The maneuver's duration is known only when it is loaded: here the step alone; the run checks the total.
-  if (const std::string why = sim::integration_step_problem(s.integration_step_s, 0.0); !why.empty())
-    r.fail("integration_step_s", why);
-  if (const std::string why = sim::output_step_problem(s.output_step_s, s.integration_step_s); !why.empty())
-    r.fail("output_step_s", why);
+  check_simulation_steps(r, s.integration_step_s, s.output_step_s);
   s.vehicle = r.path_or("vehicle", "");
   if (r.has("vehicle") && s.vehicle.empty())
     r.fail("vehicle", "must name a vehicle file (or leave the key out)");
@@ -93,6 +100,15 @@ nlohmann::json simulated_case_to_json(const SimulatedCase& s) {
   return j;
 }
 
+ReplayCase replay_case_from_json(JsonObjectReader& r) {
+  ReplayCase c;
+  read_settings(r, replay_case_settings_table(), c);
+  if (c.file.empty()) r.fail("file", "required key is missing (the measured log to replay)");
+  check_simulation_steps(r, c.integration_step_s, c.output_step_s);
+  r.finish();
+  return c;
+}
+
 std::size_t seed_count(JsonObjectReader& r, std::string_view key, std::size_t fallback) {
   const long long n = r.integer_or(key, static_cast<long long>(fallback));
   if (n < 1 || n > static_cast<long long>(kMaxSweepSeeds))
@@ -120,6 +136,19 @@ void apply_simulation_value(SimulatedCase& s, const std::string& key, const nloh
   } else {
     s.speed_kmh = v;
   }
+}
+
+// Applies one grid value of a simulation key to a replayed case: `mu` and `simulation.<path>` only (its
+// log sets the speed, and a log has no course to be left or right of).
+void apply_replay_value(ReplayCase& c, const std::string& key, const nlohmann::json& value,
+                        const std::string& what) {
+  if (key.rfind("simulation.", 0) == 0) {
+    c.vehicle_simulation_patch.merge_patch(nested_object(key.substr(11), value));
+    return;
+  }
+  SimulatedCase s;
+  apply_simulation_value(s, key, value, what);  // the same type and range checks as a simulated case's
+  c.mu = s.mu_left;
 }
 
 double noise_scale_value(const nlohmann::json& value, const std::string& what) {
@@ -219,6 +248,7 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
       cr.fail("name", fmt::format("case names must be unique and non-empty ('{}')", sc.name));
     sc.file = cr.path_or("file", "");
     if (auto sim = cr.object("simulate")) sc.simulate = simulated_case_from_json(*sim);
+    if (auto replay = cr.object("replay")) sc.replay = replay_case_from_json(*replay);
     if (cr.has("run")) {
       sc.run_patch = cr.value("run");
       // Validated here, so that a bad key is reported before any run.
@@ -226,8 +256,8 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
     }
     if (cr.has("seeds")) sc.seeds = seed_count(cr, "seeds", c.seeds);
     cr.finish();  // a misspelt key ("fle") is the cause of a missing file: report it first
-    if (sc.file.empty() == !sc.simulate.has_value())
-      cr.fail("file", "a case has either a 'file' or a 'simulate' block");
+    if (!sc.file.empty() + sc.simulate.has_value() + sc.replay.has_value() != 1)
+      cr.fail("file", "a case has exactly one of a 'file', a 'simulate' or a 'replay' block");
     c.cases.push_back(std::move(sc));
   });
 
@@ -273,6 +303,16 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
         noise_scale_value(axis.values[v], what);
       } else if (is_simulation_key(axis.key)) {
         for (const SweepCase& sc : c.cases) {
+          if (sc.replay) {
+            if (axis.key != "mu" && axis.key.rfind("simulation.", 0) != 0)
+              throw InputError(fmt::format(
+                  "{}: key 'grid[{}].key': '{}' does not apply to case '{}', a replay (its log sets the speed, "
+                  "and a log has no course to be left or right of)",
+                  source, a, axis.key, sc.name));
+            ReplayCase rc = *sc.replay;
+            apply_replay_value(rc, axis.key, axis.values[v], what);
+            continue;
+          }
           if (!sc.simulate)
             throw InputError(
                 fmt::format("{}: key 'grid[{}].key': '{}' needs simulated cases, case '{}' is a file", source,
@@ -304,6 +344,7 @@ nlohmann::json sweep_config_to_json(const SweepConfig& c) {
     nlohmann::json j = {{"name", sc.name}};
     if (!sc.file.empty()) j["file"] = sc.file;
     if (sc.simulate) j["simulate"] = simulated_case_to_json(*sc.simulate);
+    if (sc.replay) j["replay"] = settings_to_json(replay_case_settings_table(), *sc.replay);
     if (!sc.run_patch.empty()) j["run"] = sc.run_patch;
     if (sc.seeds) j["seeds"] = *sc.seeds;
     cases.push_back(std::move(j));
@@ -383,6 +424,18 @@ std::optional<SimulatedCase> scenario_simulation(const SweepConfig& c, std::size
       apply_simulation_value(s, c.grid[a].key, values[a], grid_value_what(c.name, a, 0));
   }
   return s;
+}
+
+std::optional<ReplayCase> scenario_replay(const SweepConfig& c, std::size_t case_index, std::size_t point) {
+  const SweepCase& sc = c.cases.at(case_index);
+  if (!sc.replay) return std::nullopt;
+  ReplayCase r = *sc.replay;
+  const std::vector<nlohmann::json> values = grid_point_values(c, point);
+  for (std::size_t a = 0; a < c.grid.size(); ++a) {
+    if (is_simulation_key(c.grid[a].key))
+      apply_replay_value(r, c.grid[a].key, values[a], grid_value_what(c.name, a, 0));
+  }
+  return r;
 }
 
 std::size_t case_seed_count(const SweepConfig& c, std::size_t case_index) {

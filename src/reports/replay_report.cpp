@@ -15,14 +15,6 @@ nlohmann::json number_or_null(double v) {
 
 }  // namespace
 
-ReplayOutcome replay_outcome(const ReplayedTruth& replayed) {
-  const sim::SimSummary& s = replayed.simulated.result.summary;
-  const double at_s = replayed.measured.time_s.front() + s.simulated_s;
-  if (s.diverged) return {"diverged", at_s};
-  if (s.spun_out) return {"spun_out", at_s};
-  return {"completed", at_s};
-}
-
 std::string format_replay_table(const std::string& log, const ReplayedTruth& replayed,
                                 const ReplayComparison& comparison) {
   const ReplayOutcome outcome = replay_outcome(replayed);

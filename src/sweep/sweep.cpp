@@ -30,13 +30,16 @@ struct Scenario {
   std::size_t grid_point = 0;
   RunConfig run;
   std::optional<SimulatedCase> simulation;
+  std::optional<ReplayCase> replay;
   std::size_t truth = 0;  // index into the unique truths
 };
 
 struct Truth {
   std::string case_name;
+  std::size_t case_index = 0;
   std::string file;                         // or
-  std::optional<SimulatedCase> simulation;  // simulated
+  std::optional<SimulatedCase> simulation;  // simulated, or
+  std::optional<ReplayCase> replay;         // a log replayed on the simulator
   std::string vehicle_path;
   RunConfig run;  // of the first scenario on this truth: its columns, window and period are in the key
   VehicleParams vehicle;
@@ -65,6 +68,19 @@ std::string truth_key(const SweepConfig& config, const Scenario& s) {
                        sim.vehicle_simulation_patch,
                        sim.vehicle,
                        sim.accelerometer_rotation_terms};
+  } else if (s.replay) {
+    const ReplayCase& r = *s.replay;
+    key["replay"] = {r.file,
+                     r.vehicle,
+                     r.mu,
+                     r.output_step_s,
+                     r.integration_step_s,
+                     r.accelerometer_rotation_terms,
+                     r.skip_if_spun_out,
+                     r.vehicle_simulation_patch};
+    key["columns"] = column_map_to_json(s.run.columns);  // the log is read through them
+    key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples, s.run.input.accept_time_gaps,
+                    s.run.input.consistency == InputLimits::Consistency::kStrict};
   } else {
     key["file"] = c.file;
     key["columns"] = column_map_to_json(s.run.columns);
@@ -82,13 +98,53 @@ VehicleFile load_vehicle_for(const std::string& path, const std::string& case_na
   }
 }
 
+// A replay case (docs/validation.md): the log, read through the run's columns and input limits and cut to
+// the run's window, replayed by the one replay() of `simulate --replay`; the replayed trace is the truth.
+void prepare_replayed_truth(Truth& t) {
+  const ReplayCase& r = *t.replay;
+  const std::string file_key = fmt::format("key 'cases[{}].replay.file'", t.case_index);
+  ReplayRequest request;
+  request.log = log_file_spec(r.file, t.run);
+  request.window = t.run.window;
+  request.window_what = "key 'window'";  // after "case 'name'"
+  request.vehicle = r.vehicle.empty() ? t.vehicle_path : r.vehicle;
+  request.vehicle_simulation_patch = r.vehicle_simulation_patch;
+  request.surface = {r.mu, r.mu};
+  request.output_step_s = r.output_step_s;
+  request.integration_step_s = r.integration_step_s;
+  request.accelerometer_rotation_terms = r.accelerometer_rotation_terms;
+  const SimulationNames names{fmt::format("case '{}'", t.case_name), "replay.integration_step_s",
+                              "replay.output_step_s", file_key};
+  ReplayedTruth replayed = replay(request, names);
+  check_not_diverged(replayed.simulated, names);  // never skipped, as for a simulated case
+  const ReplayOutcome outcome = replay_outcome(replayed);
+  t.spun_out = outcome.status == "spun_out";
+  t.spun_out_at_s = outcome.at_s;  // in the log's clock, as `simulate --replay` reports it
+  if (t.spun_out && !r.skip_if_spun_out) {
+    throw InputError(fmt::format(
+        "case '{}': {}: {}: the replay spun out at {:.3f} s on {}, mu {} (not scored; replay.skip_if_spun_out "
+        "true reports it in the tables instead)",
+        t.case_name, file_key, r.file, outcome.at_s, request.vehicle, r.mu));
+  }
+  const Trace& m = replayed.measured;
+  t.source = fmt::format("replayed: {} from {:.3f} s to {:.3f} s on {}, mu {}{}", r.file, m.time_s.front(),
+                         m.time_s.back(), request.vehicle, r.mu,
+                         r.vehicle_simulation_patch.empty() ? "" : ", vehicle patch " + r.vehicle_simulation_patch.dump());
+  // The replayed trace spans the window already (in the log's clock): it is run whole.
+  RunConfig whole = t.run;
+  whole.window = {};
+  t.at_period = truth_at_period(simulated_trace(replayed.simulated, t.vehicle), whole,
+                                fmt::format("case '{}': key 'window'", t.case_name))
+                    .at_period;
+}
+
 void prepare_truth(Truth& t) {
   t.vehicle = load_vehicle_for(t.vehicle_path, t.case_name).params;
   if (t.simulation) {
     const SimulatedCase& s = *t.simulation;
     // The simulator may drive another vehicle than the one the estimators are told (model mismatch).
     const SimulationNames names{fmt::format("case '{}'", t.case_name), "simulate.integration_step_s",
-                                "simulate.output_step_s"};
+                                "simulate.output_step_s", ""};
     SimulatedTruth simulated = simulate(s, t.vehicle_path, names);
     const sim::SimSummary& summary = simulated.result.summary;
     t.spun_out = summary.spun_out;
@@ -106,6 +162,8 @@ void prepare_truth(Truth& t) {
     simulated.result.table.source = fmt::format("case '{}' ({})", t.case_name, t.source);
     const std::string what = fmt::format("case '{}': key 'window'", t.case_name);
     t.at_period = truth_at_period(simulated_trace(simulated, t.vehicle), t.run, what).at_period;
+  } else if (t.replay) {
+    prepare_replayed_truth(t);
   } else {
     t.source = t.file;
     TruthAtPeriod truth;
@@ -126,6 +184,31 @@ void prepare_truth(Truth& t) {
           t.case_name, t.file));
     }
   }
+}
+
+// The truth scenario `s` is run on, to be prepared (prepare_truth).
+Truth truth_of(const SweepConfig& config, const Scenario& s) {
+  Truth t;
+  t.case_name = config.cases[s.case_index].name;
+  t.case_index = s.case_index;
+  t.file = config.cases[s.case_index].file;
+  t.simulation = s.simulation;
+  t.replay = s.replay;
+  t.vehicle_path = s.run.vehicle_path;
+  t.run = s.run;
+  return t;
+}
+
+// The scenario of case c at grid point g, without its truth.
+Scenario scenario_of(const SweepConfig& config, std::size_t case_index, std::size_t point) {
+  Scenario s;
+  s.index = case_index * grid_point_count(config) + point;
+  s.case_index = case_index;
+  s.grid_point = point;
+  s.run = scenario_run_config(config, case_index, point);
+  s.simulation = scenario_simulation(config, case_index, point);
+  s.replay = scenario_replay(config, case_index, point);
+  return s;
 }
 
 ScenarioSummary summarise(const Scenario& s, const Truth& t) {
@@ -226,6 +309,12 @@ std::vector<PlannedRun> plan_runs(const SweepConfig& config) {
   return runs;
 }
 
+Trace scenario_truth(const SweepConfig& config, std::size_t case_index, std::size_t point) {
+  Truth t = truth_of(config, scenario_of(config, case_index, point));
+  prepare_truth(t);
+  return std::move(t.at_period.trace);
+}
+
 SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
   if (options.shard.count < 1 || options.shard.index < 1 || options.shard.index > options.shard.count)
     throw InputError(fmt::format("--shard {}/{}: expected K/N with 1 <= K <= N", options.shard.index,
@@ -248,34 +337,21 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
   for (std::size_t i : mine) {
     const std::size_t index = plan[i].case_index * points + plan[i].grid_point;
     if (scenarios.contains(index)) continue;
-    Scenario s;
-    s.index = index;
-    s.case_index = plan[i].case_index;
-    s.grid_point = plan[i].grid_point;
-    s.run = scenario_run_config(config, s.case_index, s.grid_point);
+    Scenario s = scenario_of(config, plan[i].case_index, plan[i].grid_point);
     // Settings plausible in form but not in size (a latency of 40 s): once per distinct warning.
     for (std::string& line :
          consistency_warnings(sensor_settings_findings(s.run.sensors), s.run.input.consistency,
                               fmt::format("case '{}'", config.cases[s.case_index].name)))
       if (std::find(results.warnings.begin(), results.warnings.end(), line) == results.warnings.end())
         results.warnings.push_back(std::move(line));
-    s.simulation = scenario_simulation(config, s.case_index, s.grid_point);
     const std::string key = truth_key(config, s);
     auto [it, inserted] = truth_index.emplace(key, truths.size());
-    if (inserted) {
-      Truth t;
-      t.case_name = config.cases[s.case_index].name;
-      t.file = config.cases[s.case_index].file;
-      t.simulation = s.simulation;
-      t.vehicle_path = s.run.vehicle_path;
-      t.run = s.run;
-      truths.push_back(std::move(t));
-    }
+    if (inserted) truths.push_back(truth_of(config, s));
     s.truth = it->second;
     scenarios.emplace(index, std::move(s));
   }
   // One task tree: the truths are the roots, and each truth's scenario summaries and runs depend on it.
-  // Simulated truths cost 10-30x a file read: they start first, so that the short reads and the runs of
+  // Simulated (and replayed) truths cost 10-30x a file read: they start first, so that the short reads and the runs of
   // finished truths fill the pool while they run (longest first), instead of one simulation alone at the end.
   std::vector<const Scenario*> scenario_list;
   for (const auto& [index, s] : scenarios) scenario_list.push_back(&s);
@@ -283,7 +359,7 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
   tree.root_order.resize(truths.size());
   std::iota(tree.root_order.begin(), tree.root_order.end(), std::size_t{0});
   std::stable_partition(tree.root_order.begin(), tree.root_order.end(),
-                        [&](std::size_t i) { return truths[i].simulation.has_value(); });
+                        [&](std::size_t i) { return truths[i].simulation || truths[i].replay; });
   tree.dependents.resize(truths.size());
   for (std::size_t k = 0; k < scenario_list.size(); ++k)
     tree.dependents[scenario_list[k]->truth].push_back(k);

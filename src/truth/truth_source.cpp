@@ -126,18 +126,35 @@ constexpr double kReplaySpeedGain_per_s = 10.0;
 ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names) {
   ReplayedTruth out;
   out.simulated.vehicle_path = request.vehicle;
+  VehicleParams params;
+  try {
+    params = load_vehicle_file(request.vehicle).params;
+  } catch (const InputError& e) {
+    throw InputError(prefixed(names.where, e.what()));
+  }
   // The log first: a missing steering or speed column is named before the vehicle's simulation section
   // is needed.
-  const Trace log = read_log(request.log, load_vehicle_file(request.vehicle).params).trace;
-  SimulationRequest simulation;  // no patch: the vehicle file as it is
+  Trace log;
+  try {
+    log = read_log(request.log, params).trace;
+  } catch (const InputError& e) {
+    const std::string where = names.log.empty() ? names.where : prefixed(names.where, names.log);
+    throw InputError(prefixed(where, e.what()));
+  }
+  SimulationRequest simulation;
+  simulation.vehicle_simulation_patch = request.vehicle_simulation_patch;
   const sim::SimVehicle vehicle = load_simulated_vehicle(simulation, request.vehicle, names);
-  if (log.size() < 2)
-    throw InputError(fmt::format("{}: a replay needs at least two samples", request.log.path));
-  out.measured = cut_to_window(log, request.window, median_step_s(log.time_s), request.window_what);
+  try {
+    if (log.size() < 2)
+      throw InputError(fmt::format("{}: a replay needs at least two samples", request.log.path));
+    out.measured = cut_to_window(log, request.window, median_step_s(log.time_s), request.window_what);
+    if (!out.measured.has_reference())
+      throw InputError(fmt::format("{}: the column map reads no vy or beta: nothing to validate the replay against",
+                                   request.log.path));
+  } catch (const InputError& e) {
+    throw InputError(prefixed(names.where, e.what()));
+  }
   const Trace& m = out.measured;
-  if (!m.has_reference())
-    throw InputError(fmt::format(
-        "{}: the column map reads no vy or beta: nothing to validate the replay against", request.log.path));
 
   sim::ManeuverSpec& maneuver = out.simulated.maneuver;
   maneuver.name = fmt::format("replay of {}", request.log.path);
@@ -171,6 +188,14 @@ ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names)
   }
   for (double& t : out.simulated.result.table.columns.front()) t += t0;  // the log's clock
   return out;
+}
+
+ReplayOutcome replay_outcome(const ReplayedTruth& replayed) {
+  const sim::SimSummary& s = replayed.simulated.result.summary;
+  const double at_s = replayed.measured.time_s.front() + s.simulated_s;
+  if (s.diverged) return {"diverged", at_s};
+  if (s.spun_out) return {"spun_out", at_s};
+  return {"completed", at_s};
 }
 
 void check_not_diverged(const SimulatedTruth& truth, const SimulationNames& names) {

@@ -15,7 +15,9 @@
 #include <vector>
 
 #include "architecture/repository_files.hpp"
+#include "sideslip/config/replay_case_settings_table.hpp"
 #include "sideslip/config/run_config_json.hpp"
+#include "sideslip/config/sweep_config.hpp"
 #include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/estimators/estimator_settings_table.hpp"
 #include "sideslip/estimators/fusion_settings_table.hpp"
@@ -27,6 +29,7 @@ namespace {
 
 constexpr const char* kPage = "docs/config_reference.md";
 constexpr const char* kWriteVariable = "SIDESLIP_WRITE_CONFIG_REFERENCE";
+constexpr std::string_view kReplaySection = "cases[].replay";
 
 // A table cell: '|' would end it.
 std::string cell(std::string_view text) {
@@ -44,6 +47,8 @@ std::string admitted(const SettingField<S>& field) {
       return "`true`, `false`";
     case SettingKind::kChoice:
       return fmt::format("`{}`", choice_names(field.choice, "`, `"));
+    case SettingKind::kPath:
+      return "a file (relative: as the config's other paths)";
   }
   return "";
 }
@@ -56,10 +61,13 @@ std::string section_markdown(std::string_view section, std::string_view about,
   std::string out = fmt::format(
       "## {}\n\n{}\n\n| key | meaning | unit | admits | default |\n|---|---|---|---|---|\n", section, about);
   for (const SettingField<S>& field : table) {
-    const nlohmann::json& value = defaults.at(std::string(field.key));
-    const std::string shown = value.is_string() ? value.get<std::string>() : value.dump();
-    out += fmt::format("| `{}.{}` | {} | {} | {} | `{}` |\n", section, field.key, cell(field.doc),
-                       field.unit.empty() ? "—" : cell(field.unit), cell(admitted(field)), shown);
+    const std::string key(field.key);
+    const std::string shown = !defaults.contains(key)      ? std::string()  // a path left out
+                              : defaults[key].is_string() ? defaults[key].get<std::string>()
+                                                           : defaults[key].dump();
+    out += fmt::format("| `{}.{}` | {} | {} | {} | {} |\n", section, field.key, cell(field.doc),
+                       field.unit.empty() ? "—" : cell(field.unit), cell(admitted(field)),
+                       shown.empty() ? "—" : fmt::format("`{}`", shown));
   }
   return out;
 }
@@ -98,6 +106,31 @@ void for_each_section(Fn&& fn) {
      "`max_time_gap_samples` and `time_gaps` are the README's (section \"Config\"); `consistency` is printed "
      "by `--print-config` only when it is not the default.",
      input_settings_table(), defaults.input);
+  fn(kReplaySection,
+     "A sweep case's `replay` block ([config.md](config.md#sweep-config), "
+     "[validation.md](validation.md#replay-cases-in-a-sweep)): a measured log replayed on the reference "
+     "simulator by `simulate --replay`'s one replay, its trace the truth the estimators are scored on. The "
+     "case's `run` config reads the log (`columns`, `input`) and cuts it (`window`); the grid's `mu` and "
+     "`simulation.<path>` axes apply to it.",
+     replay_case_settings_table(), ReplayCase{});
+}
+
+// The printed block of `section`: the run config's, or for the sweep case's replay block that of a sweep
+// whose one case sets every key the writer may leave out (a path).
+nlohmann::json printed_block(std::string_view section, const RunConfig& run) {
+  if (section == kReplaySection) {
+    SweepConfig sweep;
+    SweepCase c;
+    c.name = "r";
+    c.replay = ReplayCase{};
+    c.replay->file = "log.csv";
+    c.replay->vehicle = "vehicle.json";
+    sweep.cases.push_back(c);
+    return sweep_config_to_json(sweep).at("cases").at(0).at("replay");
+  }
+  std::string pointer = fmt::format("/{}", section);
+  std::replace(pointer.begin(), pointer.end(), '.', '/');
+  return run_config_to_json(run).at(nlohmann::json::json_pointer(pointer));
 }
 
 // Keys a block reads beside its table (older keys the README's Config table documents), and the table
@@ -113,7 +146,8 @@ RunConfig config_printing_every_table_key() {
 std::string config_reference_markdown() {
   std::string page = fmt::format(
       "# Config reference\n\n"
-      "The keys of the run config's settings blocks ([config.md](config.md) has the rest), generated from\n"
+      "The keys of the run config's settings blocks and of a sweep case's `replay` block ([config.md](config.md)\n"
+      "has the rest), generated from\n"
       "the settings tables (`include/sideslip/setting_table.hpp`, one table per settings struct, e.g.\n"
       "`src/estimators/fusion_settings_table.cpp`). The same tables read and write the config and check the\n"
       "values, so this page cannot disagree with the tool: `tests/architecture/config_reference_test.cpp`\n"
@@ -161,7 +195,7 @@ TEST(ConfigReference, TheCommittedPageIsWhatTheSettingsTablesGive) {
 // table, none documented that the config lacks.
 TEST(ConfigReference, EachSectionListsTheKeysThePrintedConfigHas) {
   const std::string page = read_text(kRoot / kPage);
-  const nlohmann::json printed = run_config_to_json(config_printing_every_table_key());
+  const RunConfig every_key = config_printing_every_table_key();
   for_each_section([&](std::string_view section, std::string_view, auto, const auto&) {
     std::set<std::string> listed;
     const std::string prefix = fmt::format("| `{}.", section);
@@ -172,11 +206,9 @@ TEST(ConfigReference, EachSectionListsTheKeysThePrintedConfigHas) {
       if (key.find('.') == std::string::npos) listed.insert(key);  // not a row of a block below
     }
     // The block's scalar keys (its nested blocks and the user's ids are not this table's).
-    std::string pointer = fmt::format("/{}", section);
-    std::replace(pointer.begin(), pointer.end(), '.', '/');
     std::set<std::string> keys;
     const auto beside = kKeysBesideTheTable.find(std::string(section));
-    for (const auto& [key, value] : printed.at(nlohmann::json::json_pointer(pointer)).items()) {
+    for (const auto& [key, value] : printed_block(section, every_key).items()) {
       if (beside != kKeysBesideTheTable.end() && beside->second.contains(key)) continue;
       if (!value.is_object() && !value.is_array()) keys.insert(key);
     }

@@ -108,6 +108,9 @@ void expect_each_key_sets_its_own_member(const Block<S>& block) {
         value =
             std::string(field.choice.name_at(before.get<std::string>() == field.choice.name_at(0) ? 1 : 0));
         break;
+      case SettingKind::kPath:  // no run-config block has one (a sweep case's replay block does)
+        ADD_FAILURE() << field.key << ": a path row in a run-config block";
+        continue;
     }
     const RunConfig read = run_config_from_json(config_with(block, field.key, value), "cfg.json");
     nlohmann::json expected = defaults;

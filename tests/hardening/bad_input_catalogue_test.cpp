@@ -23,6 +23,16 @@ std::vector<std::string> replay_args(const ScratchDir& d, const std::string& log
   return {"simulate", "--replay", log, "--vehicle", kBigSuvFile, "-o", (d / "replay.csv").string()};
 }
 
+// `sideslip sweep` on a config of one replay case whose block is `replay_block` (JSON), and `rest`
+// (more top-level keys, with a leading comma).
+std::vector<std::string> replay_case_args(const ScratchDir& d, const std::string& replay_block,
+                                          const std::string& rest = "") {
+  const std::string config = "{\"run\": {\"sensors\": {\"preset\": \"none\"}}, \"cases\": [{\"name\": \"r\", "
+                             "\"replay\": " + replay_block + "}]" + rest + "}";
+  return {"sweep", file(d, "replay_sweep.json", config), "--out", (d / "out").string()};
+}
+const std::string kSlalomLog = kSourceDir + "/data/maneuvers/slalom_high_mu.csv";
+
 // A small VBOX .vbo log (Latin-1 degree signs, CR-LF) with CarSim's channel names and `rows`; line 26
 // is "[data]", the rows start on line 27.
 const std::string kVboRow0 = "105317.850 +80 +0 +0 +0 +0 +0 +0\r\n";
@@ -572,6 +582,32 @@ const std::vector<BadInput>& catalogue() {
                                          (d / "replay.csv").string()};
        },
        "big_suv_cf_plus30\\.json: key 'simulation': missing"},
+      // --- a sweep case replay: {...} (docs/validation.md, "Replay cases in a sweep") ---
+      {"ReplayCaseMissingFile",
+       [](const ScratchDir& d) { return replay_case_args(d, "{\"file\": \"nope.csv\"}"); },
+       "case 'r': key 'cases\\[0\\]\\.replay\\.file': nope\\.csv: cannot open file"},
+      {"ReplayCaseWithoutFile",
+       [](const ScratchDir& d) { return replay_case_args(d, "{\"mu\": 1}"); },
+       "replay_sweep\\.json: key 'cases\\[0\\]\\.replay\\.file': required key is missing"},
+      {"ReplayCaseUnknownKey",
+       [](const ScratchDir& d) { return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\", \"muu\": 1}"); },
+       "replay_sweep\\.json: key 'cases\\[0\\]\\.replay\\.muu': unknown key"},
+      {"ReplayCaseFrictionOutOfRange",
+       [](const ScratchDir& d) { return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\", \"mu\": 3}"); },
+       "replay_sweep\\.json: key 'cases\\[0\\]\\.replay\\.mu': must be in \\(0, 2\\] \\(got 3\\)"},
+      {"ReplayCaseSpins",
+       [](const ScratchDir& d) {
+         // The high-µ slalom's steering on ice (as tests/truth/replay_test.cpp).
+         return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\", \"mu\": 0.2}");
+       },
+       "case 'r': key 'cases\\[0\\]\\.replay\\.file': .*slalom_high_mu\\.csv: the replay spun out at [0-9]+\\.[0-9]{3} s "
+       "on configs/vehicles/big_suv\\.json, mu 0\\.2 \\(not scored"},
+      {"ReplayCaseGridKeyOfASimulation",
+       [](const ScratchDir& d) {
+         return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\"}",
+                                 ", \"grid\": [{\"key\": \"speed_kmh\", \"values\": [60]}]");
+       },
+       "key 'grid\\[0\\]\\.key': 'speed_kmh' does not apply to case 'r', a replay"},
       {"ReplayOutputOntoTheLog",
        [](const ScratchDir& d) {
          const std::string log = file(d, "log.csv", slurp(kGoodCsv));

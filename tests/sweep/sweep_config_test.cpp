@@ -92,7 +92,7 @@ TEST(SweepConfig, UnknownKeysNameTheirPath) {
   EXPECT_NE(error_of(j).find("unique"), std::string::npos);
   j = base_config();
   j["cases"][0]["simulate"] = {{"maneuver", "dlc"}, {"speed_kmh", 80}};
-  EXPECT_NE(error_of(j).find("either a 'file' or a 'simulate'"), std::string::npos);
+  EXPECT_NE(error_of(j).find("exactly one of a 'file', a 'simulate' or a 'replay'"), std::string::npos);
 }
 
 TEST(SweepConfig, GridIsTheCartesianProductLastAxisFastest) {

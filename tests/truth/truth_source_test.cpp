@@ -130,7 +130,7 @@ TEST(TruthSimulation, TheRequestsVehicleReplacesTheRunsAndErrorsNameTheirContext
     r.vehicle = "configs/vehicles/big_suv.json";
     EXPECT_EQ(simulate(r, "no/such/vehicle.json", {}).vehicle_path, r.vehicle);
     r.integration_step_s = 0.002;
-    const SimulationNames sweep{"case 'x'", "simulate.integration_step_s", "simulate.output_step_s"};
+    const SimulationNames sweep{"case 'x'", "simulate.integration_step_s", "simulate.output_step_s", ""};
     EXPECT_EQ(message_of([&] { simulate(r, "", sweep); }).rfind("case 'x': simulate.integration_step_s: ", 0),
               0u);
     EXPECT_EQ(message_of([&] { simulate(r, "", {}); }).rfind("--integration-step-s: ", 0), 0u);

@@ -38,11 +38,16 @@ void read_settings(JsonObjectReader& r, std::span<const SettingField<S>> table, 
         if (const std::string name = r.string(field.key); !field.choice.set(s, name))
           r.fail(field.key, fmt::format("unknown value '{}' (known: {})", name, choice_names(field.choice)));
         break;
+      case SettingKind::kPath:
+        if (!r.has(field.key)) break;
+        s.*field.path = r.path_or(field.key, "");
+        if ((s.*field.path).empty()) r.fail(field.key, "must name a file (or leave the key out)");
+        break;
     }
   }
 }
 
-// Every key of `table` with its value in `s`, in the unit it is written in.
+// Every key of `table` with its value in `s`, in the unit it is written in (a path only when set).
 template <typename S>
 nlohmann::json settings_to_json(std::span<const SettingField<S>> table, const S& s) {
   nlohmann::json j = nlohmann::json::object();
@@ -57,6 +62,9 @@ nlohmann::json settings_to_json(std::span<const SettingField<S>> table, const S&
         break;
       case SettingKind::kChoice:
         j[std::string(field.key)] = std::string(field.choice.get(s));
+        break;
+      case SettingKind::kPath:  // "" is the key left out
+        if (!(s.*field.path).empty()) j[std::string(field.key)] = s.*field.path;
         break;
     }
   }

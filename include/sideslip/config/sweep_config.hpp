@@ -12,6 +12,7 @@
 
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/eval/truth_spec.hpp"
+#include "sideslip/sim/surface.hpp"
 
 namespace sideslip {
 
@@ -22,18 +23,37 @@ struct SimulatedCase : SimulationRequest {
   bool skip_if_spun_out = false;
 };
 
+// A measured log replayed on the reference simulator (docs/validation.md, truth/truth_source.hpp replay()):
+// the log, read through the case's run config (columns, input limits) and cut to its `window`, steers the
+// vehicle open loop and sets the speed controller's target; the replayed trace is the truth the
+// estimators are scored on. Its keys are the rows of replay_case_settings_table()
+// (config/replay_case_settings_table.hpp), which also give the defaults' documentation.
+struct ReplayCase {
+  std::string file;     // the measured log (required)
+  std::string vehicle;  // the vehicle the simulator drives ("" = the run's `vehicle`)
+  double mu = sim::kHighMu;
+  double output_step_s = SimulationRequest{}.output_step_s;
+  double integration_step_s = SimulationRequest{}.integration_step_s;
+  bool accelerometer_rotation_terms = false;
+  bool skip_if_spun_out = false;  // as SimulatedCase's
+  // Set by the grid's simulation.<path> axes only (not a key of the block): a merge patch of the vehicle
+  // file's simulation section.
+  nlohmann::json vehicle_simulation_patch = nlohmann::json::object();
+};
+
 struct SweepCase {
   std::string name;                                     // unique; rows of the tables refer to it
-  std::string file;                                     // maneuver CSV ("" when simulated)
-  std::optional<SimulatedCase> simulate;                // exactly one of file / simulate
+  std::string file;                                     // maneuver CSV ("" when simulated or replayed)
+  std::optional<SimulatedCase> simulate;                // exactly one of file / simulate / replay
+  std::optional<ReplayCase> replay;
   nlohmann::json run_patch = nlohmann::json::object();  // run-config keys overriding the sweep's
   std::optional<std::size_t> seeds;                     // Monte Carlo count of this case (else the sweep's)
 };
 
 // One axis of the grid: a key and its values; the runs take the Cartesian product of all axes (the last
 // axis varies fastest). Keys: "noise_scale" (every sensor noise σ × value, biases untouched); "mu"
-// (both sides), "mu_left", "mu_right", "speed_kmh" of simulated cases; "simulation.<path>" (a key of the
-// vehicle's simulation section, simulated cases); any other key is a dotted run-config key path
+// (both sides; simulated and replayed cases), "mu_left", "mu_right", "speed_kmh" of simulated cases;
+// "simulation.<path>" (a key of the vehicle's simulation section, simulated and replayed cases); any other key is a dotted run-config key path
 // ("estimators.ekf.speed_noise_mps", "sensors.speed_source", ...), read by the run-config parser.
 struct GridAxis {
   std::string key;
@@ -88,6 +108,7 @@ std::string grid_point_label(const SweepConfig& config, std::size_t point);
 RunConfig scenario_run_config(const SweepConfig& config, std::size_t case_index, std::size_t point);
 std::optional<SimulatedCase> scenario_simulation(const SweepConfig& config, std::size_t case_index,
                                                  std::size_t point);
+std::optional<ReplayCase> scenario_replay(const SweepConfig& config, std::size_t case_index, std::size_t point);
 std::size_t case_seed_count(const SweepConfig& config, std::size_t case_index);
 
 // Every random error of `s` multiplied by `scale` (≥ 0): the white-noise σ, the drift σ and the sample-time

@@ -9,12 +9,7 @@
 
 namespace sideslip {
 
-// What happened to the replay, and when (log clock, s).
-struct ReplayOutcome {
-  std::string status;  // "completed", "spun_out" or "diverged"
-  double at_s = 0.0;   // the time the replay ended
-};
-ReplayOutcome replay_outcome(const ReplayedTruth& replayed);
+// What happened to the replay, and when: replay_outcome() (truth/truth_source.hpp).
 
 // `comparison` is ignored unless the outcome is "completed".
 std::string format_replay_table(const std::string& log, const ReplayedTruth& replayed,

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sideslip/config/sweep_config.hpp"
+#include "sideslip/signals.hpp"
 #include "sideslip/sweep/sweep_results.hpp"
 
 namespace sideslip {
@@ -43,6 +44,10 @@ struct SweepOptions {
   // Called after each finished run with (done, total of this shard), from a worker thread, serialised.
   std::function<void(std::size_t, std::size_t)> progress;
 };
+
+// The truth of case `case_index` at grid point `point` at the estimator period, before any sensor, as
+// every run of that scenario is scored against (a spun-out one up to the spin); errors as run_sweep's.
+Trace scenario_truth(const SweepConfig& config, std::size_t case_index, std::size_t point);
 
 // The runs of the shard, ordered by run index. Bad input (missing file, spin-out of a simulated case,
 // bad vehicle) is an InputError naming the case; a truth's error comes before any run's, and among

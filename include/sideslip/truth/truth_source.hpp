@@ -7,6 +7,7 @@
 //   simulation → the vehicle (with its simulation patch) and the maneuver loaded, the steps checked against
 //                the maneuver's length, the run; a diverged run is one message (check_not_diverged)
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -58,11 +59,13 @@ struct UniformTruth {
 UniformTruth uniform_truth(const Trace& log, const TimeWindow& window, std::string_view what);
 
 // How the messages of a simulation name their context: `where` prefixes every message ("" or
-// "case 'dlc'"), `integration_step` and `output_step` name the steps' flags or keys.
+// "case 'dlc'"), `integration_step` and `output_step` name the steps' flags or keys, and `log` follows
+// `where` in the messages about a replayed log ("" or "key 'cases[0].replay.file'").
 struct SimulationNames {
   std::string where;
   std::string integration_step = "--integration-step-s";
   std::string output_step = "--output-step-s";
+  std::string log;
 };
 
 struct SimulatedTruth {
@@ -87,6 +90,7 @@ struct ReplayRequest {
   TimeWindow window;
   std::string window_what = "--from/--to";  // names the window's origin in messages
   std::string vehicle;                      // the vehicle file with its simulation section
+  nlohmann::json vehicle_simulation_patch = nlohmann::json::object();  // merged into that section first
   sim::SurfaceSpec surface;
   double output_step_s = 0.01;
   double integration_step_s = 0.001;
@@ -98,8 +102,15 @@ struct ReplayedTruth {
   SimulatedTruth simulated;  // its Time column in the log's clock (from the window's first sample)
 };
 // InputError naming the log (line, column), the vehicle file or the flag, like `run` and `simulate`.
-// A spun-out or diverged replay is returned: the caller reports it.
+// A spun-out or diverged replay is returned: the caller reports it (replay_outcome below).
 ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names);
+
+// What happened to the replay, and when (log clock, s).
+struct ReplayOutcome {
+  std::string status;  // "completed", "spun_out" or "diverged"
+  double at_s = 0.0;   // the time the replay ended
+};
+ReplayOutcome replay_outcome(const ReplayedTruth& replayed);
 
 // The simulated table as a SI Trace, for estimators told `vehicle`.
 Trace simulated_trace(const SimulatedTruth& truth, const VehicleParams& vehicle);
