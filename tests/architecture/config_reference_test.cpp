@@ -208,7 +208,8 @@ TEST(ConfigReference, EachSectionListsTheKeysThePrintedConfigHas) {
     // The block's scalar keys (its nested blocks and the user's ids are not this table's).
     std::set<std::string> keys;
     const auto beside = kKeysBesideTheTable.find(std::string(section));
-    for (const auto& [key, value] : printed_block(section, every_key).items()) {
+    const nlohmann::json printed = printed_block(section, every_key);  // held: items() does not own it
+    for (const auto& [key, value] : printed.items()) {
       if (beside != kKeysBesideTheTable.end() && beside->second.contains(key)) continue;
       if (!value.is_object() && !value.is_array()) keys.insert(key);
     }
