@@ -78,7 +78,8 @@ std::vector<std::string> sweep_vehicle_files(const SweepConfig& config) {
     for (const std::size_t g : points) {
       add(scenario_run_config(config, c, g).vehicle_path);
       if (const auto sim = scenario_simulation(config, c, g); sim && !sim->vehicle.empty()) add(sim->vehicle);
-      if (const auto& replay = config.cases[c].replay; replay && !replay->vehicle.empty()) add(replay->vehicle);
+      if (const auto& replay = config.cases[c].replay; replay && !replay->vehicle.empty())
+        add(replay->vehicle);
     }
   }
   return files;

@@ -15,10 +15,11 @@ constexpr SettingBounds kIntegrationStep{sim::kMinIntegrationStep_s, sim::kMaxIn
 constexpr SettingBounds kOutputStep{0.0, sim::kMaxOutputStep_s, true, false};
 
 constexpr SettingField<S> kReplayCaseSettings[] = {
-    path_setting("file", &S::file,
-                 "required: the measured log, read through the case's run config (`columns`, `input`) and cut "
-                 "to its `window`; its road-wheel angle steers open loop, its speed is the speed loop's target, "
-                 "its first vx, vy, r the start (docs/validation.md)"),
+    path_setting(
+        "file", &S::file,
+        "required: the measured log, read through the case's run config (`columns`, `input`) and cut "
+        "to its `window`; its road-wheel angle steers open loop, its speed is the speed loop's target, "
+        "its first vx, vy, r the start (docs/validation.md)"),
     path_setting("vehicle", &S::vehicle,
                  "the vehicle file the simulator drives, with a `simulation` section; absent: the run's "
                  "`vehicle`"),
@@ -31,9 +32,10 @@ constexpr SettingField<S> kReplayCaseSettings[] = {
     flag_setting("accelerometer_rotation_terms", &S::accelerometer_rotation_terms,
                  "add the roll/pitch angular-acceleration terms to `Ay_SM`, `Ax_SM` (as `simulate "
                  "--accelerometer-rotation-terms`)"),
-    flag_setting("skip_if_spun_out", &S::skip_if_spun_out,
-                 "`false`: a replay that spins out is an error naming the case, the log and the time; `true`: "
-                 "the case is reported as spun out and not scored"),
+    flag_setting(
+        "skip_if_spun_out", &S::skip_if_spun_out,
+        "`false`: a replay that spins out is an error naming the case, the log and the time; `true`: "
+        "the case is reported as spun out and not scored"),
 };
 
 }  // namespace

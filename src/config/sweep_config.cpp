@@ -305,10 +305,10 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
         for (const SweepCase& sc : c.cases) {
           if (sc.replay) {
             if (axis.key != "mu" && axis.key.rfind("simulation.", 0) != 0)
-              throw InputError(fmt::format(
-                  "{}: key 'grid[{}].key': '{}' does not apply to case '{}', a replay (its log sets the speed, "
-                  "and a log has no course to be left or right of)",
-                  source, a, axis.key, sc.name));
+              throw InputError(fmt::format("{}: key 'grid[{}].key': '{}' does not apply to case '{}', a "
+                                           "replay (its log sets the speed, and a log has no course to be "
+                                           "left or right of)",
+                                           source, a, axis.key, sc.name));
             ReplayCase rc = *sc.replay;
             apply_replay_value(rc, axis.key, axis.values[v], what);
             continue;
@@ -413,29 +413,31 @@ RunConfig scenario_run_config(const SweepConfig& c, std::size_t case_index, std:
   return run;
 }
 
-std::optional<SimulatedCase> scenario_simulation(const SweepConfig& c, std::size_t case_index,
-                                                 std::size_t point) {
-  const SweepCase& sc = c.cases.at(case_index);
-  if (!sc.simulate) return std::nullopt;
-  SimulatedCase s = *sc.simulate;
+namespace {
+
+// A case's simulate or replay block with the simulation keys of grid point `point` applied by `apply`
+// (apply_simulation_value, apply_replay_value); nullopt when the case has no such block.
+template <typename Block, typename Apply>
+std::optional<Block> at_grid_point(const SweepConfig& c, const std::optional<Block>& block, std::size_t point,
+                                   Apply apply) {
+  if (!block) return std::nullopt;
+  Block out = *block;
   const std::vector<nlohmann::json> values = grid_point_values(c, point);
   for (std::size_t a = 0; a < c.grid.size(); ++a) {
-    if (is_simulation_key(c.grid[a].key))
-      apply_simulation_value(s, c.grid[a].key, values[a], grid_value_what(c.name, a, 0));
+    if (is_simulation_key(c.grid[a].key)) apply(out, c.grid[a].key, values[a], grid_value_what(c.name, a, 0));
   }
-  return s;
+  return out;
+}
+
+}  // namespace
+
+std::optional<SimulatedCase> scenario_simulation(const SweepConfig& c, std::size_t case_index,
+                                                 std::size_t point) {
+  return at_grid_point(c, c.cases.at(case_index).simulate, point, apply_simulation_value);
 }
 
 std::optional<ReplayCase> scenario_replay(const SweepConfig& c, std::size_t case_index, std::size_t point) {
-  const SweepCase& sc = c.cases.at(case_index);
-  if (!sc.replay) return std::nullopt;
-  ReplayCase r = *sc.replay;
-  const std::vector<nlohmann::json> values = grid_point_values(c, point);
-  for (std::size_t a = 0; a < c.grid.size(); ++a) {
-    if (is_simulation_key(c.grid[a].key))
-      apply_replay_value(r, c.grid[a].key, values[a], grid_value_what(c.name, a, 0));
-  }
-  return r;
+  return at_grid_point(c, c.cases.at(case_index).replay, point, apply_replay_value);
 }
 
 std::size_t case_seed_count(const SweepConfig& c, std::size_t case_index) {

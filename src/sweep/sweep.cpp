@@ -9,7 +9,9 @@
 #include <mutex>
 #include <numeric>
 
+#include "sideslip/config/replay_case_settings_table.hpp"
 #include "sideslip/config/run_config_json.hpp"
+#include "sideslip/config/setting_table_json.hpp"
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
 #include "sideslip/eval/result_json.hpp"
@@ -70,14 +72,8 @@ std::string truth_key(const SweepConfig& config, const Scenario& s) {
                        sim.accelerometer_rotation_terms};
   } else if (s.replay) {
     const ReplayCase& r = *s.replay;
-    key["replay"] = {r.file,
-                     r.vehicle,
-                     r.mu,
-                     r.output_step_s,
-                     r.integration_step_s,
-                     r.accelerometer_rotation_terms,
-                     r.skip_if_spun_out,
-                     r.vehicle_simulation_patch};
+    // Every key of the block (its settings table), and the grid's patch.
+    key["replay"] = {settings_to_json(replay_case_settings_table(), r), r.vehicle_simulation_patch};
     key["columns"] = column_map_to_json(s.run.columns);  // the log is read through them
     key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples, s.run.input.accept_time_gaps,
                     s.run.input.consistency == InputLimits::Consistency::kStrict};
@@ -121,15 +117,16 @@ void prepare_replayed_truth(Truth& t) {
   t.spun_out = outcome.status == "spun_out";
   t.spun_out_at_s = outcome.at_s;  // in the log's clock, as `simulate --replay` reports it
   if (t.spun_out && !r.skip_if_spun_out) {
-    throw InputError(fmt::format(
-        "case '{}': {}: {}: the replay spun out at {:.3f} s on {}, mu {} (not scored; replay.skip_if_spun_out "
-        "true reports it in the tables instead)",
-        t.case_name, file_key, r.file, outcome.at_s, request.vehicle, r.mu));
+    throw InputError(
+        fmt::format("case '{}': {}: {}: the replay spun out at {:.3f} s on {}, mu {} (not scored; "
+                    "replay.skip_if_spun_out true reports it in the tables instead)",
+                    t.case_name, file_key, r.file, outcome.at_s, request.vehicle, r.mu));
   }
   const Trace& m = replayed.measured;
-  t.source = fmt::format("replayed: {} from {:.3f} s to {:.3f} s on {}, mu {}{}", r.file, m.time_s.front(),
-                         m.time_s.back(), request.vehicle, r.mu,
-                         r.vehicle_simulation_patch.empty() ? "" : ", vehicle patch " + r.vehicle_simulation_patch.dump());
+  t.source = fmt::format(
+      "replayed: {} from {:.3f} s to {:.3f} s on {}, mu {}{}", r.file, m.time_s.front(), m.time_s.back(),
+      request.vehicle, r.mu,
+      r.vehicle_simulation_patch.empty() ? "" : ", vehicle patch " + r.vehicle_simulation_patch.dump());
   // The replayed trace spans the window already (in the log's clock): it is run whole.
   RunConfig whole = t.run;
   whole.window = {};
@@ -351,8 +348,9 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     scenarios.emplace(index, std::move(s));
   }
   // One task tree: the truths are the roots, and each truth's scenario summaries and runs depend on it.
-  // Simulated (and replayed) truths cost 10-30x a file read: they start first, so that the short reads and the runs of
-  // finished truths fill the pool while they run (longest first), instead of one simulation alone at the end.
+  // Simulated (and replayed) truths cost 10-30x a file read: they start first, so that the short reads and
+  // the runs of finished truths fill the pool while they run (longest first), instead of one simulation alone
+  // at the end.
   std::vector<const Scenario*> scenario_list;
   for (const auto& [index, s] : scenarios) scenario_list.push_back(&s);
   TaskTree tree;

@@ -149,8 +149,9 @@ ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names)
       throw InputError(fmt::format("{}: a replay needs at least two samples", request.log.path));
     out.measured = cut_to_window(log, request.window, median_step_s(log.time_s), request.window_what);
     if (!out.measured.has_reference())
-      throw InputError(fmt::format("{}: the column map reads no vy or beta: nothing to validate the replay against",
-                                   request.log.path));
+      throw InputError(
+          fmt::format("{}: the column map reads no vy or beta: nothing to validate the replay against",
+                      request.log.path));
   } catch (const InputError& e) {
     throw InputError(prefixed(names.where, e.what()));
   }

@@ -17,8 +17,8 @@
 #include "architecture/repository_files.hpp"
 #include "sideslip/config/replay_case_settings_table.hpp"
 #include "sideslip/config/run_config_json.hpp"
-#include "sideslip/config/sweep_config.hpp"
 #include "sideslip/config/setting_table_json.hpp"
+#include "sideslip/config/sweep_config.hpp"
 #include "sideslip/estimators/estimator_settings_table.hpp"
 #include "sideslip/estimators/fusion_settings_table.hpp"
 #include "sideslip/formats/input_settings_table.hpp"
@@ -62,9 +62,9 @@ std::string section_markdown(std::string_view section, std::string_view about,
       "## {}\n\n{}\n\n| key | meaning | unit | admits | default |\n|---|---|---|---|---|\n", section, about);
   for (const SettingField<S>& field : table) {
     const std::string key(field.key);
-    const std::string shown = !defaults.contains(key)      ? std::string()  // a path left out
+    const std::string shown = !defaults.contains(key)     ? std::string()  // a path left out
                               : defaults[key].is_string() ? defaults[key].get<std::string>()
-                                                           : defaults[key].dump();
+                                                          : defaults[key].dump();
     out += fmt::format("| `{}.{}` | {} | {} | {} | {} |\n", section, field.key, cell(field.doc),
                        field.unit.empty() ? "—" : cell(field.unit), cell(admitted(field)),
                        shown.empty() ? "—" : fmt::format("`{}`", shown));
@@ -146,8 +146,8 @@ RunConfig config_printing_every_table_key() {
 std::string config_reference_markdown() {
   std::string page = fmt::format(
       "# Config reference\n\n"
-      "The keys of the run config's settings blocks and of a sweep case's `replay` block ([config.md](config.md)\n"
-      "has the rest), generated from\n"
+      "The keys of the run config's settings blocks and of a sweep case's `replay` block "
+      "([config.md](config.md)\nhas the rest), generated from\n"
       "the settings tables (`include/sideslip/setting_table.hpp`, one table per settings struct, e.g.\n"
       "`src/estimators/fusion_settings_table.cpp`). The same tables read and write the config and check the\n"
       "values, so this page cannot disagree with the tool: `tests/architecture/config_reference_test.cpp`\n"

@@ -27,8 +27,9 @@ std::vector<std::string> replay_args(const ScratchDir& d, const std::string& log
 // (more top-level keys, with a leading comma).
 std::vector<std::string> replay_case_args(const ScratchDir& d, const std::string& replay_block,
                                           const std::string& rest = "") {
-  const std::string config = "{\"run\": {\"sensors\": {\"preset\": \"none\"}}, \"cases\": [{\"name\": \"r\", "
-                             "\"replay\": " + replay_block + "}]" + rest + "}";
+  const std::string config =
+      R"({"run": {"sensors": {"preset": "none"}}, "cases": [{"name": "r", "replay": )" + replay_block + "}]" +
+      rest + "}";
   return {"sweep", file(d, "replay_sweep.json", config), "--out", (d / "out").string()};
 }
 const std::string kSlalomLog = kSourceDir + "/data/maneuvers/slalom_high_mu.csv";
@@ -590,18 +591,22 @@ const std::vector<BadInput>& catalogue() {
        [](const ScratchDir& d) { return replay_case_args(d, "{\"mu\": 1}"); },
        "replay_sweep\\.json: key 'cases\\[0\\]\\.replay\\.file': required key is missing"},
       {"ReplayCaseUnknownKey",
-       [](const ScratchDir& d) { return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\", \"muu\": 1}"); },
+       [](const ScratchDir& d) {
+         return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\", \"muu\": 1}");
+       },
        "replay_sweep\\.json: key 'cases\\[0\\]\\.replay\\.muu': unknown key"},
       {"ReplayCaseFrictionOutOfRange",
-       [](const ScratchDir& d) { return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\", \"mu\": 3}"); },
+       [](const ScratchDir& d) {
+         return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\", \"mu\": 3}");
+       },
        "replay_sweep\\.json: key 'cases\\[0\\]\\.replay\\.mu': must be in \\(0, 2\\] \\(got 3\\)"},
       {"ReplayCaseSpins",
        [](const ScratchDir& d) {
          // The high-µ slalom's steering on ice (as tests/truth/replay_test.cpp).
          return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\", \"mu\": 0.2}");
        },
-       "case 'r': key 'cases\\[0\\]\\.replay\\.file': .*slalom_high_mu\\.csv: the replay spun out at [0-9]+\\.[0-9]{3} s "
-       "on configs/vehicles/big_suv\\.json, mu 0\\.2 \\(not scored"},
+       "case 'r': key 'cases\\[0\\]\\.replay\\.file': .*slalom_high_mu\\.csv: the replay spun out at "
+       "[0-9]+\\.[0-9]{3} s on configs/vehicles/big_suv\\.json, mu 0\\.2 \\(not scored"},
       {"ReplayCaseGridKeyOfASimulation",
        [](const ScratchDir& d) {
          return replay_case_args(d, "{\"file\": \"" + kSlalomLog + "\"}",

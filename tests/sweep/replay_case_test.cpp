@@ -10,6 +10,7 @@
 #include "sideslip/eval/replay_validation.hpp"
 #include "sideslip/reports/sweep_result_files.hpp"
 #include "sideslip/sweep/sweep.hpp"
+#include "support/replay_reproduction.hpp"
 #include "sweep_test_support.hpp"
 
 namespace sideslip {
@@ -32,9 +33,7 @@ std::string every_output_of(const SweepResults& r) {
   return format_results_json(r) + format_results_long_csv(r) + format_tables_markdown(r);
 }
 
-// The property of tests/truth/replay_test.cpp, through the sweep: the replay integrates the same vehicle
-// with the same RK4 step from the logged steering (4 decimals of a degree at 10 ms) and the logged speed
-// (tracked by the replay's loop), so each signal's normalised rms ≤ 0.01, R² ≥ 0.999, no lag, on the
+// The property of tests/truth/replay_test.cpp (support/replay_reproduction.hpp) through the sweep, on the
 // estimators' grid (T = 0.04 s) both truths share.
 TEST(ReplayCase, TheSimulatorsOwnDlcReplayedReproducesTheSimulatedCasesTruth) {
   in_source_dir([] {
@@ -45,12 +44,7 @@ TEST(ReplayCase, TheSimulatorsOwnDlcReplayedReproducesTheSimulatedCasesTruth) {
     EXPECT_DOUBLE_EQ(replayed.time_s.front(), simulated.time_s.front());
     const ReplayComparison c = compare_replay(replayed, simulated);
     EXPECT_GT(c.time_s.size(), 240u);  // 9.93 s at 0.04 s
-    for (std::size_t i = 0; i < c.signals.size(); ++i) {
-      SCOPED_TRACE(replay_signals()[i].name);
-      EXPECT_LE(c.signals[i].normalised_rms, 0.01);
-      EXPECT_GE(c.signals[i].r_squared, 0.999);
-      EXPECT_EQ(c.signals[i].lag_s, 0.0);
-    }
+    testing::expect_within_integration_error(c);
   });
 }
 
@@ -99,8 +93,8 @@ TEST(ReplayCase, TheBlockReadsBackAsItIsWritten) {
            "integration_step_s": 0.0005, "accelerometer_rotation_terms": true, "skip_if_spun_out": true)");
   const json written = sweep_config_to_json(config);
   EXPECT_EQ(written["cases"][1]["replay"], json::parse(R"({"file": "data/maneuvers/dlc_high_mu.csv",
-      "vehicle": "configs/vehicles/big_suv.json", "mu": 1.2, "output_step_s": 0.02, "integration_step_s": 0.0005,
-      "accelerometer_rotation_terms": true, "skip_if_spun_out": true})"));
+      "vehicle": "configs/vehicles/big_suv.json", "mu": 1.2, "output_step_s": 0.02,
+      "integration_step_s": 0.0005, "accelerometer_rotation_terms": true, "skip_if_spun_out": true})"));
   EXPECT_EQ(sweep_config_to_json(sweep_config_from_json(written, "again.json")), written);
   // The defaults: the run's vehicle (no key written), high µ, the simulator's steps.
   const json defaults = sweep_config_to_json(dlc_and_its_replay())["cases"][1]["replay"];
@@ -112,7 +106,8 @@ TEST(ReplayCase, TheBlockReadsBackAsItIsWritten) {
 TEST(ReplayCase, ASpinIsAnErrorWithItsTimeOrReportedWhenSkipped) {
   in_source_dir([] {
     const auto config = [](bool skip) {
-      json j = json::parse(R"({"cases": [{"name": "ice", "replay": {"file": "data/maneuvers/slalom_high_mu.csv",
+      json j =
+          json::parse(R"({"cases": [{"name": "ice", "replay": {"file": "data/maneuvers/slalom_high_mu.csv",
                                                                   "mu": 0.2}}]})");
       j["cases"][0]["replay"]["skip_if_spun_out"] = skip;
       return sweep_config_from_json(j, "ice.json");
@@ -148,9 +143,10 @@ TEST(ReplayCase, AKeyOfTheGridThatDoesNotApplyIsRefusedNamingTheCase) {
     return std::string();
   };
   for (const std::string key : {"speed_kmh", "mu_left", "mu_right"})
-    EXPECT_EQ(error_of(key), "g.json: key 'grid[0].key': '" + key +
-                                 "' does not apply to case 'r', a replay (its log sets the speed, and a log has no "
-                                 "course to be left or right of)");
+    EXPECT_EQ(error_of(key),
+              "g.json: key 'grid[0].key': '" + key +
+                  "' does not apply to case 'r', a replay (its log sets the speed, and a log has no "
+                  "course to be left or right of)");
   EXPECT_EQ(error_of("mu"), "");
 }
 

@@ -13,6 +13,7 @@
 #include "sideslip/truth/truth_source.hpp"
 #include "support/big_suv_params.hpp"
 #include "support/cli_runner.hpp"
+#include "support/replay_reproduction.hpp"
 #include "support/source_dir.hpp"
 
 namespace sideslip {
@@ -42,13 +43,7 @@ class Replay : public ::testing::Test {
   const testing::ScratchDir scratch_{testing::current_test_dir_name("replay")};
 };
 
-// The bound: every signal's normalised rms ≤ 0.01 and R² ≥ 0.999. The replay integrates the same model
-// with the same RK4 step; what differs is the input: the steering is the logged road-wheel angle at the
-// 10 ms output step, linearly interpolated (a second-order error, h²/8 |δ̈| ≈ 1e-6 rad on these drives,
-// and Steer_L1's 4 decimals of a degree), and the speed is the log's, tracked by the replay's speed loop
-// rather than held by the original's, which is where most of the difference comes from (vx within
-// ≈ 0.04 km/h of the original on the DLC, so r ∝ vx δ differs by ≈ 0.1 %). Measured: nrms 0.001-0.002
-// on the DLC, 0.003-0.007 on the slalom.
+// The bound and why it holds: support/replay_reproduction.hpp.
 TEST_F(Replay, TheSimulatorsOwnOutputIsReproducedWithinIntegrationError) {
   testing::in_source_dir([&] {
     for (const auto& [maneuver, speed] : {std::pair{"dlc", 80.0}, std::pair{"slalom", 90.0}}) {
@@ -58,12 +53,7 @@ TEST_F(Replay, TheSimulatorsOwnOutputIsReproducedWithinIntegrationError) {
       const ReplayComparison c =
           compare_replay(simulated_trace(replayed.simulated, testing::big_suv_params()), replayed.measured);
       EXPECT_GT(c.time_s.size(), 900u);
-      for (std::size_t i = 0; i < c.signals.size(); ++i) {
-        SCOPED_TRACE(replay_signals()[i].name);
-        EXPECT_LE(c.signals[i].normalised_rms, 0.01);
-        EXPECT_GE(c.signals[i].r_squared, 0.999);
-        EXPECT_EQ(c.signals[i].lag_s, 0.0);
-      }
+      testing::expect_within_integration_error(c);
     }
   });
 }

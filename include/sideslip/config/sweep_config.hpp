@@ -42,9 +42,9 @@ struct ReplayCase {
 };
 
 struct SweepCase {
-  std::string name;                                     // unique; rows of the tables refer to it
-  std::string file;                                     // maneuver CSV ("" when simulated or replayed)
-  std::optional<SimulatedCase> simulate;                // exactly one of file / simulate / replay
+  std::string name;                       // unique; rows of the tables refer to it
+  std::string file;                       // maneuver CSV ("" when simulated or replayed)
+  std::optional<SimulatedCase> simulate;  // exactly one of file / simulate / replay
   std::optional<ReplayCase> replay;
   nlohmann::json run_patch = nlohmann::json::object();  // run-config keys overriding the sweep's
   std::optional<std::size_t> seeds;                     // Monte Carlo count of this case (else the sweep's)
@@ -53,7 +53,8 @@ struct SweepCase {
 // One axis of the grid: a key and its values; the runs take the Cartesian product of all axes (the last
 // axis varies fastest). Keys: "noise_scale" (every sensor noise σ × value, biases untouched); "mu"
 // (both sides; simulated and replayed cases), "mu_left", "mu_right", "speed_kmh" of simulated cases;
-// "simulation.<path>" (a key of the vehicle's simulation section, simulated and replayed cases); any other key is a dotted run-config key path
+// "simulation.<path>" (a key of the vehicle's simulation section, simulated and replayed cases); any other
+// key is a dotted run-config key path
 // ("estimators.ekf.speed_noise_mps", "sensors.speed_source", ...), read by the run-config parser.
 struct GridAxis {
   std::string key;
@@ -108,7 +109,8 @@ std::string grid_point_label(const SweepConfig& config, std::size_t point);
 RunConfig scenario_run_config(const SweepConfig& config, std::size_t case_index, std::size_t point);
 std::optional<SimulatedCase> scenario_simulation(const SweepConfig& config, std::size_t case_index,
                                                  std::size_t point);
-std::optional<ReplayCase> scenario_replay(const SweepConfig& config, std::size_t case_index, std::size_t point);
+std::optional<ReplayCase> scenario_replay(const SweepConfig& config, std::size_t case_index,
+                                          std::size_t point);
 std::size_t case_seed_count(const SweepConfig& config, std::size_t case_index);
 
 // Every random error of `s` multiplied by `scale` (≥ 0): the white-noise σ, the drift σ and the sample-time
