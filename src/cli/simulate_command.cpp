@@ -25,6 +25,8 @@
 #include "sideslip/formats/maneuver_csv_writer.hpp"
 #include "sideslip/reports/replay_report.hpp"
 #include "sideslip/sim/maneuver.hpp"
+#include "sideslip/sim/shipped_maneuvers.hpp"
+#include "sideslip/sim/simulation_bounds.hpp"
 #include "sideslip/sim/simulator.hpp"
 #include "sideslip/sim/surface.hpp"
 #include "sideslip/truth/truth_source.hpp"
@@ -55,6 +57,25 @@ struct SimulateArgs {
   std::string format = "table";
   bool vehicle_given = false, maneuver_given = false, speed_given = false, maneuver_config_given = false;
 };
+
+// `value` when `bounds` admit it, else InputError "--flag: V is not in (0, 300]".
+double flag_within(double value, const SettingBounds& bounds, const char* flag) {
+  if (const std::string why = out_of_bounds(value, bounds); !why.empty())
+    throw InputError(fmt::format("{}: {}", flag, why));
+  return value;
+}
+
+// The simulator's options both modes take (ReplayRequest, SimulationRequest): the steps, the
+// accelerometer terms and the stiffness exponent, checked against its bounds.
+template <typename Request>
+void set_simulator_options(const SimulateArgs& args, Request& request) {
+  request.output_step_s = args.output_step_s;
+  request.integration_step_s = args.integration_step_s;
+  request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
+  if (args.stiffness_friction_exponent_given)
+    request.stiffness_friction_exponent = flag_within(
+        args.stiffness_friction_exponent, sim::kStiffnessFrictionExponentBounds, "--stiffness-friction-exponent");
+}
 
 // The flags that belong to one mode only: the one given in the other mode is named.
 void check_mode_flags(const SimulateArgs& args) {
@@ -100,11 +121,7 @@ void run_replay(const SimulateArgs& args) {
   if (args.to_s) request.window.end_s = *args.to_s;
   request.window_what = args.from_s || args.to_s ? "--from/--to" : "key 'window'";
   request.surface = sim::surface_from_name(args.mu, "--mu");
-  request.output_step_s = args.output_step_s;
-  request.integration_step_s = args.integration_step_s;
-  request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
-  if (args.stiffness_friction_exponent_given)
-    request.stiffness_friction_exponent = args.stiffness_friction_exponent;
+  set_simulator_options(args, request);
   std::vector<std::string> inputs = {request.log.path, request.vehicle};
   if (args.config) inputs.push_back(config_path);
   check_output_targets(std::vector<std::string>{args.output}, inputs);
@@ -133,26 +150,19 @@ void run_simulate(const SimulateArgs& args) {
     run_replay(args);
     return;
   }
-  if (!(args.speed_kmh > 0.0 && args.speed_kmh <= 300.0)) {
-    throw InputError(fmt::format("--speed-kmh: {} is not in (0, 300]", args.speed_kmh));
-  }
+  flag_within(args.speed_kmh, sim::kEntrySpeedKmhBounds, "--speed-kmh");
   sim::SurfaceSpec surface = sim::surface_from_name(args.mu, "--mu");
-  const auto side = [](bool given, double value, const char* flag, double& target) {
-    if (!given) return;
-    if (!(value > 0.0 && value <= 2.0)) throw InputError(fmt::format("{}: {} is not in (0, 2]", flag, value));
-    target = value;
-  };
-  side(args.mu_left_given, args.mu_left, "--mu-left", surface.mu_left);
-  side(args.mu_right_given, args.mu_right, "--mu-right", surface.mu_right);
+  if (args.mu_left_given) surface.mu_left = flag_within(args.mu_left, sim::kFrictionBounds, "--mu-left");
+  if (args.mu_right_given) surface.mu_right = flag_within(args.mu_right, sim::kFrictionBounds, "--mu-right");
 
   SimulationRequest request;
   const bool default_vehicle = args.vehicle == RunConfig{}.vehicle_path;
   request.vehicle = require_input_file(
       args.vehicle, "vehicle file", default_vehicle ? "the built-in default; --vehicle names another" : "");
+  request.maneuver = args.maneuver;
+  request.maneuver_config = args.maneuver_config;
   request.maneuver_config = require_input_file(
-      args.maneuver_config.empty() ? fmt::format("configs/maneuvers/{}.json", args.maneuver)
-                                   : args.maneuver_config,
-      "maneuver config",
+      request.maneuver_path(), "maneuver config",
       args.maneuver_config.empty() ? fmt::format("the shipped maneuver '{}'; --maneuver-config names a file", args.maneuver)
                                    : "");
   const std::vector<std::string> inputs = {request.vehicle, request.maneuver_config};
@@ -162,16 +172,7 @@ void run_simulate(const SimulateArgs& args) {
   request.mu_left = surface.mu_left;
   request.mu_right = surface.mu_right;
   request.speed_kmh = args.speed_kmh;
-  request.output_step_s = args.output_step_s;
-  request.integration_step_s = args.integration_step_s;
-  request.accelerometer_rotation_terms = args.accelerometer_rotation_terms;
-  if (args.stiffness_friction_exponent_given) {
-    if (!(args.stiffness_friction_exponent >= 0.0 && args.stiffness_friction_exponent <= 1.0)) {
-      throw InputError(fmt::format("--stiffness-friction-exponent: {} is not in [0, 1]",
-                                   args.stiffness_friction_exponent));
-    }
-    request.stiffness_friction_exponent = args.stiffness_friction_exponent;
-  }
+  set_simulator_options(args, request);
   const SimulationNames names;  // the flags' names, no prefix
   const SimulatedTruth simulated = simulate(request, request.vehicle, names);
   const sim::SimulationResult& result = simulated.result;
@@ -231,12 +232,9 @@ void add_simulate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Simulate a maneuver on the reference vehicle, write a CarSim-style CSV");
   cmd->add_option("--maneuver", args->maneuver,
-                  "dlc | slalom | constant_steer[_mild|_limit] | sine_steer[_mild|_limit|_limit_low_mu] | "
-                  "straight_bank "
-                  "(configs/maneuvers/<name>.json); required unless --replay")
-      ->check(one_of("--maneuver", {"dlc", "slalom", "constant_steer", "constant_steer_mild",
-                                    "constant_steer_limit", "sine_steer", "sine_steer_mild",
-                                    "sine_steer_limit", "sine_steer_limit_low_mu", "straight_bank"}));
+                  fmt::format("{} (configs/maneuvers/<name>.json); required unless --replay",
+                              sim::shipped_maneuvers_summary()))
+      ->check(one_of("--maneuver", sim::shipped_maneuver_names()));
   cmd->add_option("--mu", args->mu, "high (0.85) | low (0.35) | split (left 0.35 / right 0.85) | a value")
       ->capture_default_str()
       ->check(mistyped_surface_name());

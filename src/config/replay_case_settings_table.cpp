@@ -1,5 +1,6 @@
 #include "sideslip/config/replay_case_settings_table.hpp"
 
+#include "sideslip/sim/simulation_bounds.hpp"
 #include "sideslip/sim/simulator.hpp"
 
 namespace sideslip {
@@ -7,8 +8,6 @@ namespace {
 
 using S = ReplayCase;
 
-// µ as a `simulate` case's surface admits it (sim/surface.hpp surface_from_name).
-constexpr SettingBounds kFriction{0.0, 2.0, true, false};
 // The simulator's step bounds (sim/simulator.hpp); the output step must also be a multiple of the RK4 step
 // (sim::output_step_problem, checked after the table).
 constexpr SettingBounds kIntegrationStep{sim::kMinIntegrationStep_s, sim::kMaxIntegrationStep_s};
@@ -23,7 +22,7 @@ constexpr SettingField<S> kReplayCaseSettings[] = {
     path_setting("vehicle", &S::vehicle,
                  "the vehicle file the simulator drives, with a `simulation` section; absent: the run's "
                  "`vehicle`"),
-    number_setting("mu", &S::mu, "", kFriction,
+    number_setting("mu", &S::mu, "", sim::kFrictionBounds,
                    "road friction, both sides (a log has no course to be left or right of); grid key `mu`"),
     number_setting("output_step_s", &S::output_step_s, "s", kOutputStep,
                    "step of the replayed trace, a whole multiple of `integration_step_s`"),
