@@ -57,15 +57,15 @@ struct ScalarUpdate {
   double innovation_variance = 0.0;
   State gain = State::Zero();
 };
-// `held` (≥ 0): a state whose gain is set to 0, not updated by this measurement (the others' gains stay
-// optimal; its covariance with them follows from the Joseph form).
+// `learns`: 1 for a state this measurement updates, 0 for one it holds (a consider state, Schmidt's
+// filter: its gain is 0, the others' stay optimal, and its covariance with them follows from the Joseph
+// form; Simon, "Optimal State Estimation", Wiley 2006, §7.6).
 ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph, double innovation,
-                           double variance, int held = -1) {
+                           double variance, const State& learns) {
   ScalarUpdate out;
   out.innovation_variance = h_ph + variance;  // S = H P Hᵀ + R
   if (!(out.innovation_variance > 0.0) || !std::isfinite(out.innovation_variance)) return out;
-  out.gain = ph / out.innovation_variance;  // K
-  if (held >= 0) out.gain(held) = 0.0;
+  out.gain = ph.cwiseProduct(learns) / out.innovation_variance;  // K
   x += out.gain * innovation;
   const State s_gain = out.innovation_variance * out.gain;  // S K
   for (int j = 0; j < fusion::kStateSize; ++j) {
@@ -78,6 +78,10 @@ ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph
   out.valid = true;
   return out;
 }
+
+const State kAllStates = State::Ones();
+const State kVelocitiesOnly = (State() << 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0).finished();
+static_assert(fusion::kStateSize == 7, "kVelocitiesOnly lists every state");
 
 // F P Fᵀ for the fusion model's F, whose rows below kVy are those of the identity (random walks):
 // F = I + E with E nonzero in its first two rows only, so F P Fᵀ = P + E P + P Eᵀ + E P Eᵀ, and only
@@ -110,6 +114,21 @@ static_assert(kFusionStates.size() <= kMaxInternalStates);
 // |a_m| / g: the friction the tires are using right now, a lower bound of their peak.
 double utilised_friction(const Measurement& m) {
   return std::hypot(m.ax_mps2, m.ay_mps2) / units::kStandardGravity_mps2;
+}
+
+// Which slow states the tire update may move (fusion_settings.hpp, excitation gates): k and s where
+// the model's tire force and the measured ay are cornering, µ near the limit, b and g_y always (a
+// straight shows b: ay,m = b there).
+State FusionEkf::excited_states(const fusion::LateralPrediction& lateral, const Measurement& m) const {
+  State learns = kAllStates;
+  const bool cornering = std::abs(lateral.jacobian(fusion::kCorneringScale)) >= fusion_.cornering_accel_mps2 &&
+                         std::abs(m.ay_mps2) >= fusion_.cornering_accel_mps2;
+  if (!cornering) {
+    learns(fusion::kCorneringScale) = 0.0;
+    learns(fusion::kAyScale) = 0.0;
+  }
+  if (lateral.utilisation < fusion_.friction_utilisation) learns(fusion::kFriction) = 0.0;
+  return learns;
 }
 
 std::size_t monitor_window_steps(const FusionSettings& settings, double period_s) {
@@ -177,6 +196,7 @@ void FusionEkf::reset(const Measurement& first) {
   max_variance_(fusion::kVy) = std::max(max_variance_(fusion::kVy), 100.0);
   monitor_.clear();
   innovation_ratio_ = 1.0;
+  learns_ = fusion_.excitation_gates ? kVelocitiesOnly : kAllStates;  // nothing has excited them yet
   yaw_rate_noise_.reset();
   ax_noise_.reset();
   ay_noise_.reset();
@@ -229,17 +249,23 @@ Estimate FusionEkf::step(const Measurement& m) {
   State x = prior_state_;
   Covariance p = prior_covariance_;
 
-  // 3. Speed update: y1 = vx,t, H1 = [1 0 0 0], R1 = σv² (paper eqs 15-17, 22-24).
+  // 3. Speed update: y1 = vx,t, H1 = [1 0 0 0], R1 = σv² (paper eqs 15-17, 22-24). A slow state the
+  // last tire update held is held here too (on a curve vx' = ax + r·vy makes vx tell vy, and through vy
+  // the excited slow states; an unexcited one would move only through the correlation the tire update's
+  // linearisation left). Holding every slow state here, a first design, gave 13× the best paper
+  // estimator's error on a circle; holding none, 4.6× on a step steer (the tuning half).
   const double speed_innovation = m.speed_mps - x(fusion::kVx);
   const State p_h_speed = p.col(fusion::kVx);  // P H1ᵀ with H1 = e_vx
   const ScalarUpdate speed = scalar_update(x, p, p_h_speed, p_h_speed(fusion::kVx), speed_innovation,
-                                           fusion_.speed_noise_mps * fusion_.speed_noise_mps);
+                                           fusion_.speed_noise_mps * fusion_.speed_noise_mps, learns_);
 
   // 4. Tire-model pseudo-measurement: y2 = ay,m, h(x), H2 from fusion_model.hpp.
   bool tire_valid = false;
   bool diverged = false;
   ScalarUpdate tire;
   double tire_innovation = Estimate::kNaN;  // NaN: not formed (v̂x below the minimum speed)
+  // No tire update (v̂x below the minimum speed): with the gates the slow states hold.
+  learns_ = fusion_.excitation_gates ? kVelocitiesOnly : kAllStates;
   if (x(fusion::kVx) >= settings_.min_speed_mps) {
     const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
     // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
@@ -266,10 +292,12 @@ Estimate FusionEkf::step(const Measurement& m) {
     // linear-range model error, k's gain is 0 (a consider state for this update; the Joseph form holds
     // for any gain). Seen on configs/mismatch.json: k̂ fell from 1 to 0.71 on the 5 s straight before
     // the first steer of the µ = 1.0 slalom at 50 km/h (truth k = 1.18).
-    const bool cornering_scale_excited =
-        std::abs(lateral.jacobian(fusion::kCorneringScale)) >= fusion_.tire_model_noise_mps2;
-    tire = scalar_update(x, p, p_h_tire, h_p_h_tire, tire_innovation, variance,
-                         cornering_scale_excited ? -1 : fusion::kCorneringScale);
+    learns_ = fusion_.excitation_gates ? excited_states(lateral, m) : kAllStates;
+    if (!fusion_.excitation_gates &&
+        std::abs(lateral.jacobian(fusion::kCorneringScale)) < fusion_.tire_model_noise_mps2) {
+      learns_(fusion::kCorneringScale) = 0.0;
+    }
+    tire = scalar_update(x, p, p_h_tire, h_p_h_tire, tire_innovation, variance, learns_);
     tire_valid = tire.valid;
     // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).
     // The tires delivered the measured acceleration, so their peak is at least that: µ ≥ |a_m|/g.
@@ -334,18 +362,19 @@ Estimate FusionEkf::step(const Measurement& m) {
     prior_covariance_.topRows<kMoving>() -= c * fk.transpose();
     prior_covariance_.topLeftCorner<kMoving, kMoving>() -= c * c.transpose() / tire.innovation_variance;
   }
-  prior_covariance_(fusion::kAyBias, fusion::kAyBias) +=
-      fusion_.bias_random_walk_mps2_sqrt_s * fusion_.bias_random_walk_mps2_sqrt_s * settings_.period_s;
-  prior_covariance_(fusion::kAyScale, fusion::kAyScale) +=
-      fusion_.scale_random_walk_sqrt_s * fusion_.scale_random_walk_sqrt_s * settings_.period_s;
-  prior_covariance_(fusion::kFriction, fusion::kFriction) +=
-      fusion_.friction_random_walk_sqrt_s * fusion_.friction_random_walk_sqrt_s * settings_.period_s;
-  prior_covariance_(fusion::kCorneringScale, fusion::kCorneringScale) +=
-      fusion_.cornering_scale_random_walk_sqrt_s * fusion_.cornering_scale_random_walk_sqrt_s *
-      settings_.period_s;
-  prior_covariance_(fusion::kRoadGravity, fusion::kRoadGravity) +=
-      fusion_.road_gravity_random_walk_mps2_sqrt_s * fusion_.road_gravity_random_walk_mps2_sqrt_s *
-      settings_.period_s;
+  // The slow states' random walks, a held state's omitted: it holds, its variance neither shrinks
+  // (no update) nor grows, so it does not learn at once whatever the next excitation brings.
+  const double period = settings_.period_s;
+  const auto walk = [&](int i, double std_per_sqrt_s) {
+    if (learns_(i) != 0.0 || !fusion_.excitation_gates) {
+      prior_covariance_(i, i) += square(std_per_sqrt_s) * period;
+    }
+  };
+  walk(fusion::kAyBias, fusion_.bias_random_walk_mps2_sqrt_s);
+  walk(fusion::kAyScale, fusion_.scale_random_walk_sqrt_s);
+  walk(fusion::kFriction, fusion_.friction_random_walk_sqrt_s);
+  walk(fusion::kCorneringScale, fusion_.cornering_scale_random_walk_sqrt_s);
+  walk(fusion::kRoadGravity, fusion_.road_gravity_random_walk_mps2_sqrt_s);
   prior_covariance_ = 0.5 * (prior_covariance_ + prior_covariance_.transpose()).eval();
 
   last_ = out;

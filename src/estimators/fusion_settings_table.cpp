@@ -70,6 +70,13 @@ constexpr SettingField<F> kFusionSettings[] = {
                    "window of the χ² test: N = window / T steps, kept in [10, 512]"),
     number_setting("consistency_probability", &F::consistency_probability, "", kProbabilityAboveHalf,
                    "p of the χ² bound: a false alarm per 1/(1 − p) windows of a consistent filter"),
+    flag_setting("excitation_gates", &F::excitation_gates,
+                 "each slow state learns only under its excitation, else holds (no gain, no random walk): k "
+                 "and s while cornering, µ near the limit; off: k alone gated at |∂h/∂k| < σ0"),
+    number_setting("cornering_accel_mps2", &F::cornering_accel_mps2, "m/s²", kPositive,
+                   "the model's tire force |∂h/∂k| and |ay,m| at or above which k and s learn"),
+    number_setting("friction_utilisation", &F::friction_utilisation, "", kPositive,
+                   "the tire utilisation ρ at or above which µ learns"),
     number_setting("initial_vx_std_mps", &F::initial_vx_std_mps, "m/s", kPositive, "P0 of vx"),
     number_setting("initial_vy_std_mps", &F::initial_vy_std_mps, "m/s", kPositive, "P0 of vy"),
 };

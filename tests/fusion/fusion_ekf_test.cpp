@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -34,6 +36,7 @@ test::Profile slalom(double amplitude_rad_s, double period_s) {
 TEST(FusionEkf, TwoStepsRecomputedByHand) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;
+  fs.excitation_gates = false;  // the equations without the gates' masks (ExcitationGates* below)
   const EstimatorSettings es = base_settings();
   FusionEkf ekf(v, es, fs);
   ekf.reset(test::first_measurement(20.0));
@@ -161,6 +164,9 @@ TEST(FusionEkf, ConvergesOnNoiseFreeConsistentDataFromWrongStart) {
   // With k constant (the default random walk 0) its variance falls like 1/t and so does its gain: the
   // error then decays like 1/t, not exponentially. A random walk keeps the gain, as for b and s.
   fs.cornering_scale_random_walk_sqrt_s = 0.01;
+  // The equations' convergence: without the gates, every state learns at every step of the slalom (the
+  // gates hold k, s at its zero crossings and µ below ρ = 0.4: ExcitationGates* below).
+  fs.excitation_gates = false;
   o.initial << 20.0, -0.3, 0.4, 0.04, 0.7, 0.8, 0.0;  // filter starts at vy = b = s = 0, µ = 0.85, k = 1
   const auto data = test::generate(v, fs, slalom(0.25, 4.0), o);
   FusionEkf ekf(v, base_settings(), fs);
@@ -191,19 +197,10 @@ std::pair<double, double> nees_interval(int runs, int dim) {
 // in the linear range where a consistent run stays, so its P would only carry the prior). GIVEN the
 // error of (vx, vy, b, s) and its block of P_k WHEN averaged over runs at t = 2, 5, 10 s THEN the mean
 // lies in the 95% χ²(4) interval.
-TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
+// The mean NEES of (vx, vy, b, s) at 2, 5 and 10 s over 200 runs of a consistent truth (slalom, 20 m/s),
+// each run starting from the prior; `truth_walks`: b and s follow the filter's random walks.
+void expect_consistent_nees(const FusionSettings& fs, bool truth_walks) {
   const VehicleParams v = test::big_suv();
-  FusionSettings fs;
-  fs.adaptive_tire_noise = false;
-  // The measured sensor noise is a departure from the model too: its estimate scatters around the
-  // expected white variance and inflates Q a little (NEES 3.50-3.81 with it); tested on its own below.
-  fs.measured_input_noise = false;
-  fs.initial_friction_std = 0.0;
-  fs.friction_random_walk_sqrt_s = 0.0;
-  // k known too: with σk0 = 0.3 the first-order linearisation of the bilinear k·α(vy) term makes the EKF
-  // overconfident (measured mean NEES 14-72 at these times), a limit of the EKF, not of the data.
-  fs.initial_cornering_scale_std = 0.0;
-  fs.cornering_scale_random_walk_sqrt_s = 0.0;
   const int runs = 200;
   constexpr int kDim = 4;
   const std::vector<double> check_times{2.0, 5.0, 10.0};
@@ -211,6 +208,7 @@ TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
   for (int run = 0; run < runs; ++run) {
     Rng init(derive_stream_seed(7, run, 99));
     test::GeneratorOptions o;
+    o.random_walks = truth_walks;
     o.seed = derive_stream_seed(7, run, 1);
     o.duration_s = 10.04;
     o.initial << 20.0 + fs.initial_vx_std_mps * init.normal(), fs.initial_vy_std_mps * init.normal(),
@@ -237,6 +235,81 @@ TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
     EXPECT_LT(mean, high) << "t = " << check_times[c];
     std::printf("NEES at t = %.0f s: %.3f (95%% interval [%.3f, %.3f])\n", check_times[c], mean, low, high);
   }
+}
+
+TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
+  FusionSettings fs;
+  fs.adaptive_tire_noise = false;
+  // The measured sensor noise is a departure from the model too: its estimate scatters around the
+  // expected white variance and inflates Q a little (NEES 3.50-3.81 with it); tested on its own below.
+  fs.measured_input_noise = false;
+  fs.initial_friction_std = 0.0;
+  fs.friction_random_walk_sqrt_s = 0.0;
+  // k known too: with σk0 = 0.3 the first-order linearisation of the bilinear k·α(vy) term makes the EKF
+  // overconfident (measured mean NEES 14-72 at these times), a limit of the EKF, not of the data.
+  fs.initial_cornering_scale_std = 0.0;
+  fs.cornering_scale_random_walk_sqrt_s = 0.0;
+  // The truth's b and s random-walk at every step; the gates hold s (no walk) at the slalom's zero
+  // crossings, a model the truth does not follow (NEES 4.7 at 10 s with them).
+  fs.excitation_gates = false;
+  expect_consistent_nees(fs, true);
+}
+
+// A held state is a consider state (Schmidt): its gain is 0 and the Joseph form keeps P the covariance
+// of the filter actually run, so with slow states that are truly constant where they are held (here b
+// and s constant, no random walks in truth or filter) the gated filter is as consistent as the ungated.
+TEST(FusionEkf, ExcitationGatesKeepTheFilterConsistentOnConstantSlowStates) {
+  FusionSettings fs;
+  fs.adaptive_tire_noise = false;
+  fs.measured_input_noise = false;
+  fs.initial_friction_std = 0.0;
+  fs.friction_random_walk_sqrt_s = 0.0;
+  fs.initial_cornering_scale_std = 0.0;
+  fs.cornering_scale_random_walk_sqrt_s = 0.0;
+  fs.bias_random_walk_mps2_sqrt_s = 0.0;
+  fs.scale_random_walk_sqrt_s = 0.0;
+  ASSERT_TRUE(fs.excitation_gates);
+  expect_consistent_nees(fs, false);
+}
+
+// Straight road with the paper's steering and yaw-rate noise (the generator's sensors) and a wrong µ
+// prior: nothing excites k, s or µ, so they hold exactly at their priors, their variances neither shrink
+// nor grow, while b (a straight is its excitation) learns. Without the gates k̂ moves (errors-in-
+// variables attenuation) and µ̂'s variance grows by its random walk.
+TEST(FusionEkf, ExcitationGatesHoldUnexcitedStatesExactlyOnAStraight) {
+  const VehicleParams v = test::big_suv();
+  std::size_t moved = 0;  // steps at which a held state or its variance changed (gated run)
+  auto run = [&](bool gates) {
+    FusionSettings fs;
+    fs.excitation_gates = gates;
+    test::GeneratorOptions o;
+    o.duration_s = 20.0;
+    o.random_walks = false;
+    o.truth_friction = 0.5;
+    o.initial << 20.0, 0.0, 0.2, 0.0, 0.5, 1.0, 0.0;  // a 0.2 m/s² offset for b to find
+    const auto data = test::generate(v, fs, {[](double) { return 0.0; }}, o);
+    auto ekf = std::make_unique<FusionEkf>(v, base_settings(), fs);
+    ekf->reset(test::first_measurement(20.0));
+    const fusion::State x0 = ekf->state();
+    const fusion::Covariance p0 = ekf->covariance();
+    for (const auto& s : data) {
+      ekf->step(s.measurement);
+      for (int i : {fusion::kAyScale, fusion::kFriction, fusion::kCorneringScale}) {
+        if (gates && (ekf->state()(i) != x0(i) || ekf->covariance()(i, i) != p0(i, i))) ++moved;
+      }
+    }
+    return ekf;
+  };
+  const auto gated = run(true);
+  const auto ungated = run(false);
+  std::printf("straight 20 s: b gated %.3f, ungated %.3f m/s2; k ungated %.4f; var mu gated %.4f, ungated %.4f\n",
+              gated->state()(fusion::kAyBias), ungated->state()(fusion::kAyBias),
+              ungated->state()(fusion::kCorneringScale), gated->covariance()(fusion::kFriction, fusion::kFriction),
+              ungated->covariance()(fusion::kFriction, fusion::kFriction));
+  EXPECT_EQ(moved, 0u);
+  EXPECT_NEAR(gated->state()(fusion::kAyBias), 0.2, 0.05);  // b learned
+  EXPECT_GT(ungated->covariance()(fusion::kFriction, fusion::kFriction),
+            gated->covariance()(fusion::kFriction, fusion::kFriction));
 }
 
 // Sensors ten times noisier than the settings say (σa 0.6 m/s² against 0.06, on ax and ay; the data's
@@ -621,33 +694,38 @@ TEST(FusionEkf, ConsistencyMonitorDetectsAWrongVehicleAndAnUnmodelledBankAndStay
 
 // k̂ regresses ay,m on ∂h/∂k, computed from the measured δ and r. On a straight their noise alone makes
 // ∂h/∂k nonzero, uncorrelated with ay,m, and an ungated update drives k̂ towards 0 (errors-in-variables
-// attenuation; k̂ fell from 1 to 0.7 in 5 s on the simulator). Below |∂h/∂k| = σ0 k's gain is 0, so on a
-// straight with the paper's steering noise (0.1°) k̂ stays at its prior, while steady cornering on tires
-// 18 % stiffer than the vehicle file (µ = 1 with the stiffness ∝ µ) still teaches it the truth.
+// attenuation; k̂ fell from 1 to 0.7 in 5 s on the simulator). The excitation gates hold k where the
+// model's tire force is below cornering_accel_mps2, so on a straight with the paper's steering noise
+// (0.1°) k̂ stays exactly at its prior, while transient cornering on tires 18 % stiffer than the vehicle
+// file teaches it the truth (noise-free consistent data: the filter's own convergence, not a noise
+// figure). A steady circle would not: one ay for two unknowns, k and vy (k̂ ends at 1.02 there with µ̂
+// held at the truth's, 1.13 when µ̂ may move with it).
 TEST(FusionEkf, CorneringScaleIsLearnedFromCorneringNotFromSteeringNoiseOnAStraight) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;
-  auto run = [&](double yaw_rate_rad_s) {
+  auto run = [&](double yaw_rate_amplitude_rad_s, bool noise) {
     test::GeneratorOptions o;
-    o.duration_s = 20.0;
+    o.duration_s = noise ? 20.0 : 60.0;
+    o.noise = noise;
     o.random_walks = false;
-    o.truth_stiffness_scale = 1.18;
-    o.initial << 14.0, 0.0, 0.0, 0.0, 0.85, 1.18, 0.0;
-    const auto data = test::generate(v, fs, {[=](double) { return yaw_rate_rad_s; }}, o);
+    o.tire_model_error = false;
+    o.truth_stiffness_scale = 1.18;  // the truth's tires; its state k stays 1 (the two would multiply)
+    o.initial << 14.0, 0.0, 0.0, 0.0, 0.85, 1.0, 0.0;
+    const auto data = test::generate(v, fs, slalom(yaw_rate_amplitude_rad_s, 4.0), o);
     Rng steer_noise(7);
     FusionEkf ekf(v, base_settings(), fs);
     ekf.reset(test::first_measurement(14.0));
     for (const auto& s : data) {
       Measurement m = s.measurement;
-      m.steer_rad += units::deg_to_rad(0.1) * steer_noise.normal();
+      if (noise) m.steer_rad += units::deg_to_rad(0.1) * steer_noise.normal();
       ekf.step(m);
     }
-    std::printf("yaw rate %.2f rad/s: k %.3f\n", yaw_rate_rad_s, ekf.state()(fusion::kCorneringScale));
+    std::printf("yaw rate amplitude %.2f rad/s, noise %d: k %.4f\n", yaw_rate_amplitude_rad_s, noise,
+                ekf.state()(fusion::kCorneringScale));
     return ekf.state()(fusion::kCorneringScale);
   };
-  // Without the gate k̂ ends at 0.65 here; the few noise peaks above σ0 still move it by about 0.01.
-  EXPECT_NEAR(run(0.0), 1.0, 0.05);    // nothing to learn from: the prior, within a third of its σ 0.15
-  EXPECT_NEAR(run(0.15), 1.18, 0.04);  // ay ≈ 2.1 m/s²: learned
+  EXPECT_EQ(run(0.0, true), 1.0);               // nothing to learn from: held at the prior
+  EXPECT_NEAR(run(0.15, false), 1.18, 0.01);    // ay up to 2.1 m/s², transient: learned
 }
 
 }  // namespace

@@ -19,14 +19,15 @@
 //      differences; Q = diag(σr², σa², σa²) + their excess over the model's white variance (σr², σa²,
 //      σ0²), e = (σ̂² − σ_ref²) clamp((σ̂²/σ_ref² − 1)/(κ − 1), 0, 1); ay's excess also enters R2.
 //   2. vx,t < min_speed_mps: β̂ = 0, v̄x = vx,t, the rest and M held (gated, low_speed).
-//   3. Speed update, scalar: S1 = H1 M H1ᵀ + R1, K1 = M H1ᵀ / S1, x += K1 ν1, Joseph-form P.
+//   3. Speed update, scalar: S1 = H1 M H1ᵀ + R1, K1 = M H1ᵀ / S1, x += K1 ν1, Joseph-form P; the slow
+//      states the last tire update held keep a zero gain (below).
 //   4. Tire update, scalar: ρ = max axle utilisation at x; R2,nom = σ0² + (σsat ρ²)² + e_ay;
 //      S2,nom = H2 P H2ᵀ + R2,nom; λ ← (1 − T/τ) λ + (T/τ) ν2² / S2,nom;  R2 = R2,nom · max(1, λ/λ_th);
 //      S2 = H2 P H2ᵀ + R2 (checked positive and finite, else gated), K2 = P H2ᵀ / S2, Joseph-form P;
-//      K2(k) = 0 where |∂h/∂k| < σ0: ∂h/∂k is computed from the measured δ and r, and where the tire
-//      force it scales is below the linear-range model error it is their noise, uncorrelated with ay,m;
-//      regressing on it biases k̂ towards 0 (errors-in-variables attenuation, Söderström, Automatica
-//      43(6), 2007). The Joseph form holds for any gain.
+//      Excitation gates: the gain of each slow state its excitation does not reach is 0 (a consider
+//      state, Schmidt's filter; Simon 2006, §7.6; the Joseph form holds for any gain), and a held state
+//      gets no random walk in step 6: it holds, neither learning nor forgetting (table below). Without
+//      the gates (`excitation_gates: false`) only K2(k) = 0 where |∂h/∂k| < σ0.
 //      µ̂, k̂ clamped to [min_friction, max_friction], [min_cornering_scale, max_cornering_scale].
 //      µ̂ ≥ |a_m|/g: the tires delivered the measured acceleration, so their peak is at least that
 //      (the friction a tire uses bounds its peak from below; Rajamani, "Vehicle Dynamics and Control",
@@ -42,6 +43,26 @@
 //      S2), symmetrised. C = Γ1(:, n_ay) σa²: the input noise n_ay is in both the process and v_tire
 //      (correlated process and measurement noise, D. Simon, "Optimal State Estimation", Wiley 2006, §7.1);
 //      ignoring it made the filter 10% conservative in vy and b (NEES 0.90 per state over 1000 runs).
+//
+// Adapted quantities: what excites each, what it does outside that, its bounds (fusion_settings.hpp).
+//   k  cornering-stiffness scale: learns while cornering, the model's tire force |∂h/∂k| and |ay,m| both
+//      ≥ cornering_accel_mps2 (∂h/∂k comes from the measured δ and r: below that force it is their noise,
+//      uncorrelated with ay,m, and regressing on it pulls k̂ towards 0, errors-in-variables attenuation,
+//      Söderström, Automatica 43(6), 2007). Outside: holds. Bounds [min, max]_cornering_scale (clamped).
+//   s  ay scale (roll gravity, sensor scale): learns as k (s·ay is noise below it); outside: holds. No
+//      bound; prior σ initial_scale_std. In steady cornering s and k explain one ay together: their sum
+//      is what the data sees, the prior splits it.
+//   µ  peak friction: learns where ρ ≥ friction_utilisation (the brush law is nearly linear below it
+//      and µ invisible); outside: holds. Bounds [min_friction, max_friction] and µ̂ ≥ |a_m|/g always (the
+//      tires delivered the measured acceleration; Rajamani, "Vehicle Dynamics and Control", 2nd ed.,
+//      Springer 2012, §14): at a held µ̂ too, since a measured acceleration is a fact, not an excitation.
+//   b  ay bias: learns at every step (a straight shows it alone: ay,m = b there; in a corner it is one
+//      of b, s, k); random walk bias_random_walk_mps2_sqrt_s. No bound; prior σ initial_bias_std_mps2.
+//   g_y road's lateral gravity: off by default (prior σ and walk 0): on a straight it is b's twin
+//      (ay,m − b against g_y in vy' only), and nothing shipped tells them apart.
+//   Measured sensor noise (step 1b), λ (step 4): always on; they follow the signals, not an excitation.
+//   The drift the gates prevent (configs/generalization/invariants.json): over 20 s of straight road k̂
+//   moved 0.07-0.47 without them; with them k̂, ŝ, µ̂ move < 1e-3 and b̂ < 0.05 m/s².
 // Record: the speed and the tire (lateral_accel_mps2, S2 with the adapted R2) innovations, the speed
 // update's gain column (vx, vy), P's (vx, vy) block, σβ from it by the delta method (signals.hpp), and
 // the internal states k̂, µ̂, b̂, ŝ, g_y, λ, Σε (fusion_internal_states).
@@ -100,6 +121,8 @@ class FusionEkf final : public Estimator {
   void fill_record(Estimate& out, const fusion::State& x, const fusion::Covariance& p,
                    const FusedMeasurement& speed, const FusedMeasurement& tire) const;
   void fill_states(Estimate& out) const;
+  // 1 per state the tire update may move this step, 0 per held state (the excitation gates).
+  fusion::State excited_states(const fusion::LateralPrediction& lateral, const Measurement& m) const;
   double measured_excess(double reference, double measured) const {
     return measured_excess_variance(reference, measured, fusion_.input_noise_threshold);
   }
@@ -108,6 +131,7 @@ class FusionEkf final : public Estimator {
   fusion::FusionModel model_;
   Eigen::Vector3d nominal_input_noise_;                // diag of Q from the settings: σr², σa², σa²
   Eigen::Vector3d input_noise_;                        // diag of Q this step (measured_input_noise)
+  fusion::State learns_ = fusion::State::Ones();       // this step's gate mask (excited_states)
   double ay_excess_noise_ = 0.0;                       // measured ay,m variance beyond the model's, (m/s²)²
   fusion::State prior_state_ = fusion::State::Zero();  // x̄_k
   fusion::Covariance prior_covariance_ = fusion::Covariance::Zero();      // M_k

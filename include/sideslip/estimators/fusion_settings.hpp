@@ -84,6 +84,20 @@ struct FusionSettings {
   double consistency_window_s = 2.0;        // N = window / T steps (tuned)
   double consistency_probability = 0.9999;  // p of the bound: a false alarm per ~10⁴ windows if consistent
 
+  // Excitation gates (issue 22): each slow state learns only where the data can tell it apart, else it
+  // holds (gain 0 in both updates, no random walk). k and s: cornering, the model's tire force |∂h/∂k|
+  // and the measured |ay,m| both at least `cornering_accel_mps2` (below it the force k scales is the
+  // steering and yaw-rate noise's, and regressing on it pulls k̂ to 0; s·ay is below the noise); µ: tire
+  // utilisation ρ ≥ `friction_utilisation` (the peak shows only towards the limit: at ρ = 0.35 the brush
+  // law's force is 13 % below the linear one, F/µFz = 3σ − 3σ² + σ³ = 0.35 at σ = 0.134). Chosen on the
+  // generalization suite's tuning half and the REVS calibration part (docs/fusion.md#excitation-gates):
+  // 0.3 m/s² from 0.15, 0.2, 0.3, 0.5, 0.7, 1; ρ from 0.2-0.6, where 0.3, 0.35 and 0.4 tie; 0.35 because
+  // at 0.4 a µ̂ prior of 0.85 on µ = 0.35 waits for the model's ρ until the second peak of a slalom
+  // (fusion_ekf_test.cpp, FrictionIsLearnedNearTheLimitOnLowFriction).
+  bool excitation_gates = true;
+  double cornering_accel_mps2 = 0.3;
+  double friction_utilisation = 0.35;
+
   double initial_vx_std_mps = 0.1;  // P0 as the paper's EKF [A]
   double initial_vy_std_mps = 0.1;
 };
