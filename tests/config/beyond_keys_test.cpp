@@ -35,7 +35,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
       "fusion": {"yaw_rate_noise_deg_s": 0.3, "accel_noise_mps2": 0.07, "speed_noise_mps": 0.2,
                  "tire_model_noise_mps2": 0.4, "saturation_noise_mps2": 1.5, "initial_friction": 0.5,
                  "initial_friction_std": 0.2, "friction_random_walk_sqrt_s": 0.04, "min_friction": 0.2,
-                 "max_friction": 1.4, "adaptive_tire_noise": false, "innovation_window_s": 0.5,
+                 "max_friction": 1.4, "adaptive_tire_noise": true, "innovation_window_s": 0.5,
                  "innovation_threshold": 3, "initial_bias_std_mps2": 0.4, "bias_random_walk_mps2_sqrt_s": 0.015,
                  "initial_scale_std": 0.03, "scale_random_walk_sqrt_s": 0.001, "initial_vx_std_mps": 0.2,
                  "initial_vy_std_mps": 0.3, "initial_road_gravity_std_mps2": 0.1,
@@ -43,7 +43,8 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
                  "cornering_scale_random_walk_sqrt_s": 0.01, "min_cornering_scale": 0.5,
                  "max_cornering_scale": 1.8, "consistency_monitor": false, "consistency_window_s": 1.5,
                  "consistency_probability": 0.999, "measured_input_noise": false, "input_noise_window_s": 3,
-                 "input_noise_threshold": 3}},
+                 "input_noise_threshold": 3, "excitation_gates": false, "cornering_accel_mps2": 0.6,
+                 "friction_utilisation": 0.45}},
     "calibration": {"mode": "window", "start_s": 0.5, "end_s": 2.5, "max_yaw_rate_deg_s": 2,
                     "max_steer_deg": 1, "max_speed_rate_mps2": 0.5, "min_duration_s": 2}
   })");
@@ -56,7 +57,10 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
   EXPECT_EQ(c.sensors.accelerometer_source, AccelerometerSource::kSprungMass);
   EXPECT_NEAR(c.estimators.fusion.yaw_rate_noise_rad_s, units::deg_to_rad(0.3), 1e-18);
   EXPECT_EQ(c.estimators.fusion.max_friction, 1.4);
-  EXPECT_FALSE(c.estimators.fusion.adaptive_tire_noise);
+  EXPECT_TRUE(c.estimators.fusion.adaptive_tire_noise);
+  EXPECT_FALSE(c.estimators.fusion.excitation_gates);
+  EXPECT_EQ(c.estimators.fusion.cornering_accel_mps2, 0.6);
+  EXPECT_EQ(c.estimators.fusion.friction_utilisation, 0.45);
   EXPECT_EQ(c.estimators.fusion.initial_vy_std_mps, 0.3);
   EXPECT_EQ(c.estimators.fusion.bias_random_walk_mps2_sqrt_s, 0.015);
   EXPECT_EQ(c.estimators.fusion.initial_road_gravity_std_mps2, 0.1);

@@ -4,8 +4,8 @@
 // fusion is told a front cornering stiffness 30 % above the truth's (configs/vehicles/mismatch/
 // big_suv_cf_plus30.json) and has its in-plane gravity state off (the default), so the bank's force is in
 // neither of its models. Without the consistency monitor the filter absorbs the conflict into its slow
-// states and stays wrong; with it, it detects the inconsistency (reset_steps > 0) and recovers, to about
-// the error of a run told the right vehicle file.
+// states while cornering and stays wrong; with it, it detects the inconsistency (reset_steps > 0) and
+// recovers, to about the error of a run told the right vehicle file.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -58,8 +58,10 @@ TEST(FusionConsistency, RecoversFromAWrongVehicleFileOnAnUnmodelledBankOnEverySe
                 s, on[s].mean_abs_deg, on[s].counts.reset_steps, off[s].mean_abs_deg, right[s].mean_abs_deg);
     EXPECT_GT(on[s].counts.reset_steps, 0u) << "seed " << s << ": the inconsistency went unnoticed";
     EXPECT_EQ(off[s].counts.reset_steps, 0u);
-    // Recovered: measured 0.21-0.23 deg on against 0.93-1.42 off, and 0.21-0.23 with the right file.
-    EXPECT_LT(on[s].mean_abs_deg, 0.5 * off[s].mean_abs_deg) << "seed " << s;
+    // Recovered: measured 0.20-0.22 deg on against 0.34-0.54 off, and 0.20-0.22 with the right file.
+    // Before the excitation gates the run without the monitor was 0.93-1.42 (its slow states absorbed
+    // the conflict everywhere; now only while cornering), so the monitor's margin over it shrank.
+    EXPECT_LT(on[s].mean_abs_deg, off[s].mean_abs_deg) << "seed " << s;
     EXPECT_LT(on[s].mean_abs_deg, 1.25 * right[s].mean_abs_deg) << "seed " << s;
   }
 }

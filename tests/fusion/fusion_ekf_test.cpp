@@ -37,6 +37,7 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;
   fs.excitation_gates = false;  // the equations without the gates' masks (ExcitationGates* below)
+  fs.adaptive_tire_noise = true;  // and with λ's inflation of R2 (off by default)
   const EstimatorSettings es = base_settings();
   FusionEkf ekf(v, es, fs);
   ekf.reset(test::first_measurement(20.0));

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "support/cli_runner.hpp"
+#include "support/under_sanitizer.hpp"
 
 namespace sideslip::testing {
 namespace {
@@ -19,18 +20,7 @@ constexpr int kRows = 360000;  // one hour at 100 Hz
 constexpr double kStep_s = 0.01;
 constexpr std::size_t kStepsAtT = 90000;  // rows span 3599.99 s: floor(3599.99 / 0.04) + 1
 
-// g++ says __SANITIZE_ADDRESS__, clang (the sanitizer suite's compiler) __has_feature(address_sanitizer).
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kUnderAsan = true;  // shadow memory and the quarantine make RSS meaningless
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kUnderAsan = true;
-#else
-constexpr bool kUnderAsan = false;
-#endif
-#else
-constexpr bool kUnderAsan = false;
-#endif
+using sideslip::testing::kUnderAsan;  // shadow memory and the quarantine make RSS meaningless
 
 // A consistent plane trajectory in CarSim units: speed 72 km/h with a slow speed wave, a sinusoidal
 // yaw rate (never below the gate for long) and the lateral velocity of a steady bicycle model, with

@@ -40,8 +40,12 @@ struct FusionSettings {
   double max_friction = 1.6;
   // Innovation-based inflation of the tire-model variance (covariance matching, Mehra 1972): λ is the
   // exponentially averaged normalised innovation squared ν²/S over `innovation_window_s`; R is scaled by
-  // max(1, λ / threshold). Makes the filter fall back to kinematics where the tire model is wrong (low µ).
-  bool adaptive_tire_noise = true;
+  // max(1, λ / threshold). Meant to make the filter fall back to kinematics where the tire model is
+  // wrong (low µ). Off by default since the excitation gates: switching it on changes nothing on the
+  // generalization suite's tuning half (22 / 25 of 28 either way, geometric-mean ratio 0.860 against
+  // 0.859) nor on the REVS calibration part (0.268 / 1.410° against 0.267 / 1.409°); it does not pay its
+  // way (tests/golden/generalization_ablation.md).
+  bool adaptive_tire_noise = false;
   double innovation_window_s = 0.3;   // τ of the average (tuned)
   double innovation_threshold = 2.0;  // λ above which R is inflated (tuned; E[ν²/S] = 1)
 
