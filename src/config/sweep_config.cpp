@@ -197,6 +197,7 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
   r.look_up_paths_in(paths_directory);
   SweepConfig c;
   c.paths_directory = paths_directory;
+  c.source = source;
   c.name = r.string_or("name", std::filesystem::path(source).stem().string());
   // The name becomes the directory out/<name>: one plain file-name component, so it cannot leave out/
   // (`--out` is the way to write elsewhere).

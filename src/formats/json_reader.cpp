@@ -123,8 +123,8 @@ void reject_deep_nesting(std::string_view text, const std::string& source) {
 }  // namespace
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& source) {
-  // A UTF-8 byte-order mark is accepted (editors on Windows write one).
-  text = without_utf8_bom(text);
+  // A UTF-8 byte-order mark is accepted (editors on Windows write one); UTF-16 and UTF-32 are named.
+  text = utf8_text_of(text, source);
   reject_deep_nesting(text, source);
   try {
     nlohmann::json j = nlohmann::json::parse(text.begin(), text.end());

@@ -142,7 +142,7 @@ const char* mark_name(DecimalMark mark) { return mark == DecimalMark::kComma ? "
 }  // namespace
 
 ManeuverTable parse_maneuver_csv(std::string_view text, const std::string& source, const ColumnMap* map) {
-  std::vector<Line> lines = non_blank_lines(without_utf8_bom(text));
+  std::vector<Line> lines = non_blank_lines(utf8_text_of(text, source));
   // Comment lines above the header (a logger's preamble: "# VBOX export ...") are skipped.
   std::size_t header_at = 0;
   while (header_at < lines.size() &&
@@ -203,18 +203,37 @@ ManeuverTable parse_maneuver_csv(std::string_view text, const std::string& sourc
 
   std::size_t first_data = 1;
   if (lines.size() > 1) {
-    // A units row: header-like, not one cell a number (CarSim writes "s, km/h, ..."). A row with a
-    // single bad cell among numbers is a data row and fails below with that cell's position.
+    // A units row: header-like, no cell a number (CarSim writes "s, km/h, ..."), except `1`, the unit
+    // of a dimensionless channel (a ratio, a count) when another cell is a known unit: "s, km/h, 1"
+    // was read as data and failed on its 's'. A row with a single bad cell among numbers is a data row
+    // and fails below with that cell's position.
     const std::vector<Cell> cells = split_cells(lines[1].text, separator);
-    bool any_number = false;
+    bool any_number = false, numbers_all_one = true, any_known_unit = false;
     for (const Cell& cell : cells) {
       double unused = 0.0;
       DecimalMark unused_mark = DecimalMark::kNone;
       const NumberStatus status = localized ? parse_localized_number(cell.text, unused, unused_mark)
                                             : parse_number(cell.text, unused);
-      any_number = any_number || status != NumberStatus::kNotANumber;
+      if (status != NumberStatus::kNotANumber) {
+        any_number = true;
+        numbers_all_one = numbers_all_one && cell.text == "1";
+      } else {
+        any_known_unit = any_known_unit || find_unit(cell.text).has_value();
+      }
     }
-    if (!any_number && !cells.front().text.empty()) {
+    const bool units_row = !any_number || (numbers_all_one && any_known_unit);
+    if (units_row && !cells.front().text.empty()) {
+      // A header-like line with more cells than the header and no unit in it is the real header under
+      // a preamble line (a logger's "Export of 12/12/2026" above it, not a '#' comment): the preamble
+      // was taken for the header, and the header was called a units row.
+      if (cells.size() > width && !any_known_unit) {
+        throw InputError(fmt::format(
+            "{}:{}: line {} has {} cells but line {}, read as the header, has {} ('{}'): is line {} a "
+            "preamble above the header? start it with '#' (comment lines above the header are skipped) or "
+            "remove it",
+            source, header.number, lines[1].number, cells.size(), header.number, width,
+            quoted_for_message(header.text), header.number));
+      }
       if (cells.size() != width) {
         throw InputError(fmt::format("{}:{}: units row has {} cells, the header has {}", source,
                                      lines[1].number, cells.size(), width));
@@ -222,8 +241,8 @@ ManeuverTable parse_maneuver_csv(std::string_view text, const std::string& sourc
       for (const Cell& cell : cells) {
         table.units.push_back(cell.text);
         table.unit_columns.push_back(cell.column);
+        table.unit_lines.push_back(lines[1].number);
       }
-      table.units_line = lines[1].number;
       first_data = 2;
     }
   }

@@ -36,6 +36,24 @@ bool is_valid_utf8(std::string_view text) {
   return true;
 }
 
+std::string_view wide_unicode_encoding(std::string_view text) {
+  const auto byte = [&](std::size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0x100u; };
+  const unsigned b0 = byte(0), b1 = byte(1), b2 = byte(2), b3 = byte(3);
+  // Byte-order marks (U+FEFF); UTF-32 LE's mark begins with UTF-16 LE's, so it is tested first.
+  if (b0 == 0x00 && b1 == 0x00 && b2 == 0xFE && b3 == 0xFF) return "UTF-32 (big-endian)";
+  if (b0 == 0xFF && b1 == 0xFE && b2 == 0x00 && b3 == 0x00) return "UTF-32 (little-endian)";
+  if (b0 == 0xFE && b1 == 0xFF) return "UTF-16 (big-endian)";
+  if (b0 == 0xFF && b1 == 0xFE) return "UTF-16 (little-endian)";
+  // No mark: an ASCII first character '<' is 00 00 00 3C, 3C 00 00 00, 00 3C 00 ??, 3C 00 ?? 00.
+  const auto nul = [](unsigned b) { return b == 0x00; };
+  const auto ascii = [](unsigned b) { return b > 0x00 && b < 0x80; };
+  if (nul(b0) && nul(b1) && nul(b2) && ascii(b3)) return "UTF-32 (big-endian)";
+  if (ascii(b0) && nul(b1) && nul(b2) && nul(b3)) return "UTF-32 (little-endian)";
+  if (nul(b0) && ascii(b1) && nul(b2) && b3 != 0x100u) return "UTF-16 (big-endian)";
+  if (ascii(b0) && nul(b1) && b2 != 0x100u && nul(b3)) return "UTF-16 (little-endian)";
+  return "";
+}
+
 std::string utf8_from_utf8_or_latin1(std::string_view text) {
   if (is_valid_utf8(text)) return std::string(text);
   std::string out;

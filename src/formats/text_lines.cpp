@@ -1,10 +1,22 @@
 #include "sideslip/formats/text_lines.hpp"
 
+#include <fmt/format.h>
+
+#include "sideslip/error.hpp"
+#include "sideslip/formats/text_encoding.hpp"
+
 namespace sideslip {
 
 std::string_view without_utf8_bom(std::string_view text) {
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   return text;
+}
+
+std::string_view utf8_text_of(std::string_view text, const std::string& source) {
+  if (const std::string_view encoding = wide_unicode_encoding(text); !encoding.empty()) {
+    throw InputError(fmt::format("{}: the file is {}; save it as UTF-8", source, encoding));
+  }
+  return without_utf8_bom(text);
 }
 
 bool LineReader::next(std::string_view& line) {

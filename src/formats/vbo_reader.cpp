@@ -104,11 +104,11 @@ std::optional<double> vbo_time_to_seconds(std::string_view text) {
 }
 
 ManeuverTable parse_vbo(std::string_view text, const std::string& source) {
-  text = without_utf8_bom(text);
+  text = utf8_text_of(text, source);
 
   // Every section before [data] (kept as lines); [data] runs to the end of the file.
   std::vector<NumberedLine> header, units, column_names;
-  std::size_t header_line = 0, column_names_line = 0, data_line = 0, last_line = 0;
+  std::size_t header_line = 0, units_line = 0, column_names_line = 0, data_line = 0, last_line = 0;
   std::vector<NumberedLine>* current = nullptr;
   LineReader lines(text);
   std::string_view line;
@@ -123,7 +123,7 @@ ManeuverTable parse_vbo(std::string_view text, const std::string& source) {
     if (name == "header") {
       current = &header, header_line = lines.number();
     } else if (name == "channel units") {
-      current = &units;
+      current = &units, units_line = lines.number();
     } else if (name == "column names") {
       current = &column_names, column_names_line = lines.number();
     } else if (name == "data") {
@@ -177,6 +177,10 @@ ManeuverTable parse_vbo(std::string_view text, const std::string& source) {
   // [channel units]: aligned with [header] when it has a line (blank or not) for every channel; the
   // lines after those must be blank. Racelogic's own files may list units for the module channels only:
   // then the alignment is unknown and no unit is used.
+  // Each unit is located by its own line, so a misaligned section is reported where it goes wrong.
+  // A section with fewer lines is read past, but never silently (issue 27: one line short, the units of
+  // the next channel were lost and m/s² read as g): a consistency warning names its lines.
+  table.units_name = "section [channel units]";
   if (units.size() >= width) {
     for (std::size_t i = width; i < units.size(); ++i) {
       if (!trimmed(units[i].text).empty()) {
@@ -184,8 +188,18 @@ ManeuverTable parse_vbo(std::string_view text, const std::string& source) {
                                      source, units[i].number, width));
       }
     }
-    for (std::size_t i = 0; i < width; ++i)
-      table.units.push_back(utf8_from_utf8_or_latin1(trimmed(units[i].text)));
+    for (std::size_t i = 0; i < width; ++i) {
+      const std::string_view text = units[i].text;
+      table.units.push_back(utf8_from_utf8_or_latin1(trimmed(text)));
+      table.unit_lines.push_back(units[i].number);
+      table.unit_columns.push_back(std::min(text.find_first_not_of(" \t"), text.size()) + 1);
+    }
+  } else if (std::any_of(units.begin(), units.end(), [](const NumberedLine& l) { return !trimmed(l.text).empty(); })) {
+    table.reader_findings.push_back(fmt::format(
+        "line {}: section [channel units] has {} lines for the {} channels of [header] (line {}), so which "
+        "unit is whose is unknown and none is used (the column map's units are): if a line is missing, add "
+        "it (a blank line for a channel without a unit)",
+        units_line, units.size(), width, header_line));
   }
   const std::size_t time_column = table.find("time");
   if (time_column != ManeuverTable::npos && !table.units.empty())

@@ -1,6 +1,7 @@
 #include "sideslip/sweep/sweep.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +36,7 @@ struct Scenario {
 
 struct Truth {
   std::string case_name;
+  std::string patch_origin;                 // SimulationNames::patch: the keys its vehicle patch comes from
   std::string file;                         // or
   std::optional<SimulatedCase> simulation;  // simulated
   std::string vehicle_path;
@@ -82,13 +84,27 @@ VehicleFile load_vehicle_for(const std::string& path, const std::string& case_na
   }
 }
 
+// "s.json: key 'cases[0].simulate.vehicle_simulation_patch' and grid point simulation.tire.mu=1.1": the
+// keys of the config that patch case c's simulated vehicle at grid point g.
+std::string vehicle_patch_origin(const SweepConfig& config, std::size_t c, std::size_t g) {
+  std::vector<std::string> parts;
+  const std::optional<SimulatedCase>& simulate = config.cases[c].simulate;
+  if (simulate && !simulate->vehicle_simulation_patch.empty())
+    parts.push_back(fmt::format("key 'cases[{}].simulate.vehicle_simulation_patch'", c));
+  if (std::any_of(config.grid.begin(), config.grid.end(),
+                  [](const GridAxis& axis) { return axis.key.starts_with("simulation."); }))
+    parts.push_back(fmt::format("grid point {}", grid_point_label(config, g)));
+  if (parts.empty()) return "";
+  return fmt::format("{}: {}", config.source, fmt::join(parts, " and "));
+}
+
 void prepare_truth(Truth& t) {
   t.vehicle = load_vehicle_for(t.vehicle_path, t.case_name).params;
   if (t.simulation) {
     const SimulatedCase& s = *t.simulation;
     // The simulator may drive another vehicle than the one the estimators are told (model mismatch).
     const SimulationNames names{fmt::format("case '{}'", t.case_name), "simulate.integration_step_s",
-                                "simulate.output_step_s"};
+                                "simulate.output_step_s", t.patch_origin};
     SimulatedTruth simulated = simulate(s, t.vehicle_path, names);
     const sim::SimSummary& summary = simulated.result.summary;
     t.spun_out = summary.spun_out;
@@ -265,6 +281,7 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     if (inserted) {
       Truth t;
       t.case_name = config.cases[s.case_index].name;
+      t.patch_origin = vehicle_patch_origin(config, s.case_index, s.grid_point);
       t.file = config.cases[s.case_index].file;
       t.simulation = s.simulation;
       t.vehicle_path = s.run.vehicle_path;

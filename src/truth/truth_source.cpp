@@ -39,9 +39,12 @@ sim::SimVehicle load_simulated_vehicle(const SimulationRequest& request, const s
   } catch (const InputError& e) {
     throw InputError(prefixed(names.where, e.what()));
   }
-  if (!request.vehicle_simulation_patch.empty())
-    file.simulation.merge_patch(request.vehicle_simulation_patch);
-  return sim::sim_vehicle_from_file(file, path);
+  if (request.vehicle_simulation_patch.empty()) return sim::sim_vehicle_from_file(file, path);
+  // An error of the patched vehicle names the patch first: a typo in a sweep's patch was blamed on the
+  // untouched vehicle file (issue 27).
+  file.simulation.merge_patch(request.vehicle_simulation_patch);
+  return sim::sim_vehicle_from_file(
+      file, names.patch.empty() ? path : fmt::format("{} applied to {}", names.patch, path));
 }
 
 // The steps against their bounds and the run's length, named by their flags or keys.
@@ -63,8 +66,9 @@ LogTruth log_from_table(const ManeuverTable& table, const LogFileSpec& spec, con
   LogTruth out;
   out.trace = trace_from_table(table, spec.columns, vehicle, spec.input, &out.accepted_gaps);
   out.file_rows = out.trace.size();
-  out.consistency_warnings =
-      consistency_warnings(log_consistency_findings(out.trace, vehicle), spec.input.consistency, spec.path);
+  std::vector<std::string> findings = table.reader_findings;
+  for (std::string& f : log_consistency_findings(out.trace, vehicle)) findings.push_back(std::move(f));
+  out.consistency_warnings = consistency_warnings(findings, spec.input.consistency, spec.path);
   return out;
 }
 

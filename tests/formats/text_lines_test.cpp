@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "sideslip/error.hpp"
+#include "sideslip/formats/text_encoding.hpp"
+
 #include <string>
 #include <vector>
 
@@ -32,6 +35,43 @@ TEST(TextLines, LfCrLfAndLoneCrGiveTheSameLines) {
   }
   EXPECT_EQ(lines_of("a\r\n\nb\r\rc"), (std::vector<std::string>{"a", "", "b", "", "c"}));
   EXPECT_EQ(lines_of(""), (std::vector<std::string>{""}));
+}
+
+// Every printable ASCII first character in every wide encoding, with and without its byte-order mark,
+// is named (XML 1.0 Appendix F.1); UTF-8 (with or without its mark), Latin-1 and ASCII are not.
+TEST(TextEncoding, WideUnicodeIsNamedFromTheMarkOrTheNuls) {
+  struct Encoding {
+    int unit_bytes;
+    bool little_endian;
+    const char* name;
+  };
+  const Encoding encodings[] = {{2, true, "UTF-16 (little-endian)"},
+                                {2, false, "UTF-16 (big-endian)"},
+                                {4, true, "UTF-32 (little-endian)"},
+                                {4, false, "UTF-32 (big-endian)"}};
+  for (const Encoding& e : encodings) {
+    for (const bool mark : {true, false}) {
+      for (char first = ' ' + 1; first < 127; ++first) {
+        std::string wide;
+        const auto put = [&](unsigned code) {
+          for (int k = 0; k < e.unit_bytes; ++k)
+            wide += static_cast<char>((code >> (8 * (e.little_endian ? k : e.unit_bytes - 1 - k))) & 0xffu);
+        };
+        if (mark) put(0xFEFF);
+        for (const char c : std::string(1, first) + "ime, Vx\n") put(static_cast<unsigned char>(c));
+        EXPECT_EQ(wide_unicode_encoding(wide), e.name) << first << " mark " << mark;
+        try {
+          utf8_text_of(wide, "w.csv");
+          ADD_FAILURE() << "accepted " << e.name;
+        } catch (const InputError& error) {
+          EXPECT_EQ(std::string(error.what()), std::string("w.csv: the file is ") + e.name + "; save it as UTF-8");
+        }
+      }
+    }
+  }
+  for (const std::string text : {"Time, Vx\n", "\xEF\xBB\xBFTime, Vx\n", "\xB0/s\n", "", "T", "Ti", "\xFF\xFF\xFF\xFF"})
+    EXPECT_EQ(wide_unicode_encoding(text), "") << text;
+  EXPECT_EQ(utf8_text_of("\xEF\xBB\xBFTime", "a.csv"), "Time");
 }
 
 TEST(TextLines, RestIsWhatFollowsTheLastLineRead) {

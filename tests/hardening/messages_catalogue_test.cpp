@@ -12,6 +12,49 @@
 namespace sideslip::testing {
 namespace {
 
+const std::string kVboExample = kSourceDir + "/data/examples/vbox_dlc_high_mu.vbo";
+const std::string kVboConfig = kSourceDir + "/configs/examples/vbo.json";
+
+// `text` (ASCII or Latin-1 bytes, each one code point) in UTF-16 or UTF-32 of either byte order, with or
+// without the byte-order mark U+FEFF: what PowerShell's `>` or Excel's "Unicode text" writes.
+std::string wide_text(const std::string& text, int unit_bytes, bool little_endian, bool mark) {
+  std::string out;
+  const auto put = [&](unsigned code) {
+    for (int k = 0; k < unit_bytes; ++k) {
+      const int shift = 8 * (little_endian ? k : unit_bytes - 1 - k);
+      out += static_cast<char>((code >> shift) & 0xffu);
+    }
+  };
+  if (mark) put(0xFEFF);
+  for (const char c : text) put(static_cast<unsigned char>(c));
+  return out;
+}
+
+// `text` without its line `number` (1-based).
+std::string text_without_line(const std::string& text, std::size_t number) {
+  std::size_t begin = 0;
+  for (std::size_t line = 1; line < number; ++line) begin = text.find('\n', begin) + 1;
+  return text.substr(0, begin) + text.substr(text.find('\n', begin) + 1);
+}
+
+// The README's first log with its units row's last entry (AVy_R2's 'rpm', a wheel speed the default map
+// reads) replaced by `unit`, or with an extra unmapped column 'Count' whose unit is `unit`.
+std::string sine_log_with_unit(const std::string& unit, bool extra_column) {
+  const std::string text = slurp(kGoodCsv);
+  std::string out;
+  std::size_t begin = 0;
+  for (int line = 0; begin < text.size(); ++line) {
+    const std::size_t end = text.find('\n', begin);
+    std::string row = text.substr(begin, end - begin);
+    begin = end + 1;
+    if (line == 0 && extra_column) row += ", Count";
+    if (line == 1) row = extra_column ? row + ", " + unit : row.substr(0, row.rfind(", ") + 2) + unit;
+    if (line >= 2 && extra_column) row += ", 7";
+    out += row + "\n";
+  }
+  return out;
+}
+
 
 const std::vector<BadInput>& messages_catalogue() {
   static const std::vector<BadInput> cases = {
@@ -59,6 +102,102 @@ const std::vector<BadInput>& messages_catalogue() {
          return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--config", c, "--to", "5"};
        },
        "key 'window\\.start_s' and --to: start -5 s is outside the log"},
+      // A UTF-16 or UTF-32 file (Windows' "Unicode") was a ragged row, a missing column or an invalid
+      // JSON literal of its NUL bytes: the encoding is named, from the byte-order mark or the NULs.
+      {"Utf16LittleEndianCsvWithMark",
+       [](const ScratchDir& d) { return run_csv(file(d, "w.csv", wide_text(slurp(kDlc), 2, true, true))); },
+       "w\\.csv: the file is UTF-16 \\(little-endian\\); save it as UTF-8"},
+      {"Utf16BigEndianCsvWithoutMark",
+       [](const ScratchDir& d) { return run_csv(file(d, "w.csv", wide_text(slurp(kDlc), 2, false, false))); },
+       "w\\.csv: the file is UTF-16 \\(big-endian\\); save it as UTF-8"},
+      {"Utf16LittleEndianCsvWithoutMark",
+       [](const ScratchDir& d) { return run_csv(file(d, "w.csv", wide_text(slurp(kDlc), 2, true, false))); },
+       "w\\.csv: the file is UTF-16 \\(little-endian\\)"},
+      {"Utf32LittleEndianCsvWithMark",
+       [](const ScratchDir& d) { return run_csv(file(d, "w.csv", wide_text(slurp(kDlc), 4, true, true))); },
+       "w\\.csv: the file is UTF-32 \\(little-endian\\)"},
+      {"Utf32BigEndianCsvWithoutMark",
+       [](const ScratchDir& d) { return run_csv(file(d, "w.csv", wide_text(slurp(kDlc), 4, false, false))); },
+       "w\\.csv: the file is UTF-32 \\(big-endian\\)"},
+      {"Utf16VboLog",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"run", file(d, "w.vbo", wide_text(slurp(kVboExample), 2, true, true)),
+                                         "--config", kVboConfig};
+       },
+       "w\\.vbo: the file is UTF-16 \\(little-endian\\)"},
+      {"Utf16RunConfig",
+       [](const ScratchDir& d) {
+         const std::string c = file(d, "c.json", wide_text("{\"seed\": 3}\n", 2, true, true));
+         return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--config", c};
+       },
+       "c\\.json: the file is UTF-16 \\(little-endian\\)"},
+      {"Utf16Vehicle",
+       [](const ScratchDir& d) {
+         const std::string v = file(d, "v.json", wide_text(slurp(kBigSuvFile), 2, false, true));
+         return std::vector<std::string>{"run", kDlc, "--vehicle", v};
+       },
+       "v\\.json: the file is UTF-16 \\(big-endian\\)"},
+      {"Utf16SweepConfig",
+       [](const ScratchDir& d) {
+         const std::string c = file(
+             d, "s.json",
+             wide_text("{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}]}", 2, true, true));
+         return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
+       },
+       "s\\.json: the file is UTF-16 \\(little-endian\\)"},
+      // A units row holding `1` (a dimensionless channel) was read as data ("not a number: 's'"); on a
+      // mapped column it is an unknown unit at its own position.
+      {"UnitsRowWithOneOnAMappedColumn",
+       [](const ScratchDir& d) { return run_csv(file(d, "u.csv", sine_log_with_unit("1", false))); },
+       "u\\.csv:2:[0-9]+: units row: unknown unit '1' for column 'AVy_R2'"},
+      // A preamble line above the header made the header be called "units row has 14 cells".
+      {"PreambleLineAboveTheHeader",
+       [](const ScratchDir& d) { return run_csv(file(d, "p.csv", "Logger export v2\n" + slurp(kGoodCsv))); },
+       "p\\.csv:1: line 2 has 14 cells but line 1, read as the header, has 1 \\('Logger export v2'\\): is "
+       "line 1 a preamble above the header\\? start it with '#'"},
+      {"PreambleLineAboveAHeaderWithoutUnits",
+       [](const ScratchDir& d) {
+         return run_csv(file(d, "p.csv", "Exported by logger, version 2\n" + slurp(kDlc)));
+       },
+       "p\\.csv:1: line 2 has [0-9]+ cells but line 1, read as the header, has 2 .*preamble"},
+      // A VBO [channel units] section with a line missing was reported at line 0:0 as a "units row".
+      {"VboChannelUnitsMisaligned",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"run", file(d, "m.vbo", text_without_line(slurp(kVboExample), 29)), "--config", kVboConfig};
+       },
+       "m\\.vbo:32:1: section \\[channel units\\]: unit of the wrong kind 'g' for column 'Yaw_Rate'"},
+      // One line short and no blank line after it (the [channel units] of lines 22-39 without 29 and 40):
+      // the units were skipped in silence (m/s² read as g). A warning; with strict the error.
+      {"VboChannelUnitsOneLineShortStrict",
+       [](const ScratchDir& d) {
+         std::string config = slurp(kVboConfig);
+         config.insert(config.find('{') + 1, "\"input\": {\"consistency\": \"strict\"},");
+         return std::vector<std::string>{"run", file(d, "s.vbo", text_without_line(text_without_line(slurp(kVboExample), 40), 29)), "--config",
+                                         file(d, "c.json", config)};
+       },
+       "s\\.vbo: inconsistent input \\(input\\.consistency: strict\\): line 22: section \\[channel units\\] "
+       "has 16 lines for the 17 channels"},
+      // A typo in a sweep's vehicle patch was blamed on the untouched vehicle file.
+      {"SweepVehiclePatchTypo",
+       [](const ScratchDir& d) {
+         const std::string c =
+             file(d, "s.json",
+                  "{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"simulate\": {\"maneuver\": \"dlc\", "
+                  "\"speed_kmh\": 80, \"vehicle_simulation_patch\": {\"tire\": {\"shape_lateal\": 1.15}}}}]}");
+         return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
+       },
+       "s\\.json: key 'cases\\[0\\]\\.simulate\\.vehicle_simulation_patch' applied to .*big_suv\\.json: key "
+       "'simulation\\.tire\\.shape_lateal': unknown key"},
+      {"SweepGridPatchOutOfRange",
+       [](const ScratchDir& d) {
+         const std::string c = file(d, "s.json",
+                                    "{\"seeds\": 1, \"grid\": [{\"key\": \"simulation.tire.shape_lateral\", "
+                                    "\"values\": [1.1, 3]}], \"cases\": [{\"name\": \"a\", \"simulate\": "
+                                    "{\"maneuver\": \"dlc\", \"speed_kmh\": 80}}]}");
+         return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
+       },
+       "s\\.json: grid point simulation\\.tire\\.shape_lateral=3 applied to .*big_suv\\.json: key "
+       "'simulation\\.tire\\.shape_lateral': must be in"},
       {"FlagsAloneStillNameTheFlags",
        [](const ScratchDir&) {
          return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--to", "1000"};
@@ -72,6 +211,33 @@ class MessageCatalogue : public ::testing::TestWithParam<BadInput> {};
 TEST_P(MessageCatalogue, NamesTheCulprit) { expect_one_located_error(GetParam()); }
 INSTANTIATE_TEST_SUITE_P(Issue27, MessageCatalogue, ::testing::ValuesIn(messages_catalogue()),
                          [](const auto& info) { return info.param.name; });
+
+// The accepted neighbours: `1` in the units row of a column the map does not use reads as a unit (the
+// plain file's table), and a VBO [channel units] one line short is read with a warning naming its lines.
+TEST(MessageCatalogueAccepted, UnitsRowWithOneOnAnUnmappedColumnGivesThePlainTable) {
+  const ScratchDir dir("units_one");
+  const Outcome plain = run_sideslip(run_csv(kGoodCsv), dir.path());
+  const Outcome one = run_sideslip(run_csv(file(dir, "u.csv", sine_log_with_unit("1", true))), dir.path());
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_EQ(one.code, 0) << one.err;
+  EXPECT_FALSE(plain.out.empty());
+  EXPECT_EQ(one.out, plain.out);
+}
+
+TEST(MessageCatalogueAccepted, VboChannelUnitsOneLineShortWarns) {
+  const ScratchDir dir("vbo_short");
+  const std::string vbo = file(dir, "s.vbo", text_without_line(text_without_line(slurp(kVboExample), 40), 29));
+  const Outcome o = run_sideslip({"run", vbo, "--config", kVboConfig}, dir.path());
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_FALSE(o.out.empty());
+  EXPECT_TRUE(contains_regex(o.err, "sideslip: warning: .*s\\.vbo: line 22: section \\[channel units\\] has 16 "
+                                    "lines for the 17 channels of \\[header\\] \\(line 3\\)"))
+      << o.err;
+  // The complete section warns of nothing.
+  const Outcome complete = run_sideslip({"run", kVboExample, "--config", kVboConfig}, dir.path());
+  EXPECT_EQ(complete.code, 0) << complete.err;
+  EXPECT_EQ(complete.err.find("warning"), std::string::npos) << complete.err;
+}
 
 }  // namespace
 }  // namespace sideslip::testing

@@ -70,6 +70,7 @@ struct SweepConfig {
   // the cases' run patches and the grid) are looked up first: its directory ("" for the current one, or
   // JSON not read from a file). Not part of the effective config.
   std::string paths_directory;
+  std::string source;  // the config file's name, for messages (not part of the effective config either)
 };
 
 SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& source,

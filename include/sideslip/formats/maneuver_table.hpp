@@ -13,7 +13,11 @@ struct ManeuverTable {
   std::vector<std::string> names;            // header, first is "Time"
   std::vector<std::string> units;            // optional units row (empty when absent)
   std::vector<std::size_t> unit_columns;     // 1-based character column of each units-row entry
-  std::size_t units_line = 0;                // file line of the units row (0: none)
+  std::vector<std::size_t> unit_lines;       // 1-based file line of each units entry (a VBO has one a line)
+  std::string units_name = "units row";      // what holds the units, for messages
+  // What the reader noticed but could read past, for the log's consistency warnings
+  // (truth/log_consistency.hpp; an error with input.consistency: strict), without the file's name.
+  std::vector<std::string> reader_findings;
   std::vector<std::vector<double>> columns;  // columns[c][row]; empty for a column the reader skipped
   std::vector<std::size_t> line_of_row;      // 1-based file line of each row, for messages (may be empty)
   // Per column: the message of its first cell that is not a finite number ("" when clean; the cell

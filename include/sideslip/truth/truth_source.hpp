@@ -63,6 +63,9 @@ struct SimulationNames {
   std::string where;
   std::string integration_step = "--integration-step-s";
   std::string output_step = "--output-step-s";
+  // Where the request's vehicle_simulation_patch comes from ("" for none or unnamed): an error of the
+  // patched vehicle names it beside the vehicle file, which alone may be valid.
+  std::string patch;
 };
 
 struct SimulatedTruth {
