@@ -39,6 +39,33 @@ struct IdentifyOptions {
   StiffnessIdentificationSettings settings;
 };
 
+// "the window 1.000 s to 1.480 s (--from/--to)" when a bound was set, else "" (the whole log).
+std::string window_description(const TimeWindow& window, const Trace& cut, const std::string& bounds_source) {
+  if (!window.start_s && !window.end_s) return "";
+  return fmt::format("the window {:.3f} s to {:.3f} s ({})", cut.time_s.front(), cut.time_s.back(), bounds_source);
+}
+
+// The fit on the window's samples. A window is what limits the samples, so its errors name it: a
+// window shorter than --min-samples is refused as such (it was "8 samples in the linear range"), and
+// a fit's error inside a window says which.
+StiffnessIdentification identify_in_window(const Trace& cut, double step_s, const VehicleParams& vehicle,
+                                           const StiffnessIdentificationSettings& settings,
+                                           const std::string& window, const LogTruth& log) {
+  if (window.empty()) return identify_cornering_stiffnesses(cut, step_s, vehicle, settings);
+  if (cut.size() < settings.min_samples) {
+    throw InputError(fmt::format(
+        "{}: identify: {} holds {} samples at {:.6g} s, fewer than the {} a fit needs (--min-samples), whatever "
+        "their range: widen the window (the log runs from {:.3f} s to {:.3f} s)",
+        cut.source, window, cut.size(), step_s, settings.min_samples, log.trace.time_s.front(),
+        log.trace.time_s.back()));
+  }
+  try {
+    return identify_cornering_stiffnesses(cut, step_s, vehicle, settings);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{} (in {})", e.what(), window));
+  }
+}
+
 void identify(const IdentifyOptions& o) {
   RunConfig config;
   if (o.config) config = load_run_config(*o.config);
@@ -72,11 +99,12 @@ void identify(const IdentifyOptions& o) {
   const LogTruth log = read_log(log_file_spec(o.file, config), vehicle);
   for (const TimeGap& gap : log.accepted_gaps) print_log(accepted_gap_warning(o.file, gap));
   for (const std::string& line : log.consistency_warnings) print_log(line);
-  const UniformTruth truth =
-      uniform_truth(log.trace, window, window_source(window, o.from_s.has_value(), o.to_s.has_value()));
+  const std::string bounds_source = window_source(window, o.from_s.has_value(), o.to_s.has_value());
+  const UniformTruth truth = uniform_truth(log.trace, window, bounds_source);
   const Trace& uniform = truth.trace;
   const double step_s = truth.step_s;
-  const StiffnessIdentification id = identify_cornering_stiffnesses(uniform, step_s, vehicle, o.settings);
+  const StiffnessIdentification id = identify_in_window(uniform, step_s, vehicle, o.settings,
+                                                        window_description(window, uniform, bounds_source), log);
 
   // Whole N/rad: the interval is wider by orders of magnitude, and the file stays readable.
   const nlohmann::json fitted = with_cornering_stiffnesses(

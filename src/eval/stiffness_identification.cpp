@@ -103,6 +103,13 @@ StiffnessIdentification identify_cornering_stiffnesses(const Trace& trace, doubl
   const std::string range = fmt::format(
       "|ay| < {} x peak {:.3f} m/s2 = {:.3f} m/s2 (--linear-ay-fraction), vx >= {} m/s",
       settings.linear_ay_fraction, out.peak_abs_ay_mps2, out.ay_limit_mps2, settings.min_speed_mps);
+  if (out.peak_abs_ay_mps2 == 0.0) {
+    // No cornering at all: the linear range |ay| < fraction x 0 is empty by construction, not too narrow.
+    throw InputError(fmt::format(
+        "{}: identify: ay is 0 in all {} samples at vx >= {} m/s: a log without cornering has no axle "
+        "force to fit",
+        source, fast, settings.min_speed_mps));
+  }
   if (out.samples_used == 0) {
     throw InputError(
         fmt::format("{}: identify: no sample in the linear range ({}) of {} samples", source, range, n));

@@ -84,6 +84,13 @@ VehicleFile load_vehicle_for(const std::string& path, const std::string& case_na
   }
 }
 
+// "case 'dlc', seed index 3" (", grid point mu=0.5" with a grid): one run of the sweep, in messages.
+std::string run_name(const SweepConfig& config, const PlannedRun& p) {
+  const std::string point = grid_point_label(config, p.grid_point);
+  return fmt::format("case '{}', seed index {}{}", config.cases[p.case_index].name, p.seed_index,
+                     point.empty() ? "" : ", grid point " + point);
+}
+
 // "s.json: key 'cases[0].simulate.vehicle_simulation_patch' and grid point simulation.tire.mu=1.1": the
 // keys of the config that patch case c's simulated vehicle at grid point g.
 std::string vehicle_patch_origin(const SweepConfig& config, std::size_t c, std::size_t g) {
@@ -326,29 +333,34 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     record.case_index = p.case_index;
     record.grid_point = p.grid_point;
     record.seed_index = p.seed_index;
-    // The one pipeline of `sideslip run` (eval/run_pipeline.hpp); a spun-out truth is not scored.
+    // The one pipeline of `sideslip run` (eval/run_pipeline.hpp); a spun-out truth is not scored. An
+    // error of one run (an external estimator's answer, a refused result) names the run: the case and
+    // the seed index (and the grid point), which the estimator's own message cannot know.
     CalibrationResult calibration;
-    if (t.spun_out) {
-      calibration = measure(t.at_period, t.vehicle, s.run, p.seed_index, t.source).calibration;
-    } else {
-      EstimatorSet estimators(s.run, t.vehicle);
-      RunOutcome outcome = run_pipeline(t.at_period, t.vehicle, s.run, estimators, p.seed_index, t.source);
-      calibration = outcome.calibration;
-      // No scored step (settling time ≥ the maneuver): not scored rather than zeros (docs/hardening.md).
-      const bool scored = !outcome.result.metrics.empty() && outcome.result.metrics.front().counts.steps > 0;
-      // Every step invalid for every estimator (faults, or the speed below the minimum): errors of the
-      // held initial state, never scored as if they were estimates (as `sideslip run` refuses it).
-      const auto& ms = outcome.result.metrics;
-      if (scored &&
-          std::all_of(ms.begin(), ms.end(), [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
-        throw InputError(fmt::format(
-            "case '{}', seed index {}: no valid step to score: every scored step of every estimator was a "
-            "fault "
-            "({} of {}) or below the estimator's minimum speed ({} of {}, estimators.min_speed_mps)",
-            config.cases[p.case_index].name, p.seed_index, ms.front().counts.fault_steps,
-            ms.front().counts.steps, ms.front().counts.low_speed_steps, ms.front().counts.steps));
+    try {
+      if (t.spun_out) {
+        calibration = measure(t.at_period, t.vehicle, s.run, p.seed_index, t.source).calibration;
+      } else {
+        EstimatorSet estimators(s.run, t.vehicle);
+        RunOutcome outcome = run_pipeline(t.at_period, t.vehicle, s.run, estimators, p.seed_index, t.source);
+        calibration = outcome.calibration;
+        // No scored step (settling time ≥ the maneuver): not scored rather than zeros (docs/hardening.md).
+        const bool scored = !outcome.result.metrics.empty() && outcome.result.metrics.front().counts.steps > 0;
+        // Every step invalid for every estimator (faults, or the speed below the minimum): errors of the
+        // held initial state, never scored as if they were estimates (as `sideslip run` refuses it).
+        const auto& ms = outcome.result.metrics;
+        if (scored &&
+            std::all_of(ms.begin(), ms.end(), [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
+          throw InputError(fmt::format(
+              "no valid step to score: every scored step of every estimator was a fault ({} of {}) or below "
+              "the estimator's minimum speed ({} of {}, estimators.min_speed_mps)",
+              ms.front().counts.fault_steps, ms.front().counts.steps, ms.front().counts.low_speed_steps,
+              ms.front().counts.steps));
+        }
+        if (scored) record.metrics = std::move(outcome.result.metrics);
       }
-      if (scored) record.metrics = std::move(outcome.result.metrics);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", run_name(config, p), e.what()));
     }
     if (calibration.applied)
       record.calibration = calibration_result_to_json(calibration, s.run.calibration.mode);

@@ -484,15 +484,20 @@ const std::vector<BadInput>& catalogue() {
                                          "--vehicle", kBigSuvFile,
                                          "-o",        (d / "fit.json").string()};
        },
-       "straight\\.csv: identify: no sample in the linear range \\(\\|ay\\| < 0\\.4 x peak 0\\.000 m/s2"},
+       // Issue 27 class 6: it was "no sample in the linear range (|ay| < 0.4 x peak 0.000 m/s2 ...)".
+       "straight\\.csv: identify: ay is 0 in all [0-9]+ samples at vx >= 5 m/s: a log without cornering has no "
+       "axle force to fit"},
       {"IdentifyTooFewSamples",
        [](const ScratchDir& d) {
          return std::vector<std::string>{
              "identify", kGoodCsv, "--vehicle", kBigSuvFile, "-o", (d / "fit.json").string(),
              "--from",   "1",      "--to",      "2"};
        },
-       "bicycle_sine_0p025\\.csv: identify: [0-9]+ samples in the linear range .*, at least 100 needed "
-       "\\(--min-samples\\)"},
+       // Issue 27 class 6: the window, not the linear range, holds too few samples (it was "36 samples in
+       // the linear range (...), at least 100 needed").
+       "bicycle_sine_0p025\\.csv: identify: the window 1\\.000 s to 2\\.000 s \\(--from/--to\\) holds 41 "
+       "samples at 0\\.025 s, fewer than the 100 a fit needs \\(--min-samples\\), whatever their range: widen "
+       "the window \\(the log runs from 0\\.000 s to 8\\.000 s\\)"},
       {"IdentifyRSquaredTooLow",
        [](const ScratchDir& d) {
          // The bicycle file with its lateral acceleration replaced by an unrelated signal.

@@ -198,6 +198,34 @@ const std::vector<BadInput>& messages_catalogue() {
        },
        "s\\.json: grid point simulation\\.tire\\.shape_lateral=3 applied to .*big_suv\\.json: key "
        "'simulation\\.tire\\.shape_lateral': must be in"},
+      // identify: a window with fewer samples than --min-samples was "N samples in the linear range";
+      // a fit's error inside a window names the window.
+      {"IdentifyConfigWindowShorterThanMinSamples",
+       [](const ScratchDir& d) {
+         const std::string c = file(d, "c.json", "{\"window\": {\"start_s\": 2, \"end_s\": 3}}");
+         return std::vector<std::string>{"identify", kGoodCsv, "--config", c, "-o", (d / "fit.json").string()};
+       },
+       "bicycle_sine_0p025\\.csv: identify: the window 2\\.000 s to 3\\.000 s \\(key 'window'\\) holds 41 samples "
+       "at 0\\.025 s, fewer than the 100 a fit needs \\(--min-samples\\)"},
+      {"IdentifyFitErrorInAWindowNamesIt",
+       [](const ScratchDir& d) {
+         return std::vector<std::string>{"identify", kGoodCsv,  "--from", "1", "--min-r-squared", "0.99999999",
+                                         "-o",       (d / "fit.json").string()};
+       },
+       "identify: the front axle fit has R² .* \\(--min-r-squared\\).* \\(in the window 1\\.000 s to 8\\.000 s "
+       "\\(--from/--to\\)\\)"},
+      // An external estimator's error in a sweep named neither the case nor the seed.
+      {"SweepExternalEstimatorErrorNamesTheRun",
+       [](const ScratchDir& d) {
+         const std::string script = file(d, "garbage.sh", "read line\necho garbage\n");
+         const std::string c = file(
+             d, "s.json",
+             "{\"seeds\": 1, \"proposed\": \"fw\", \"run\": {\"estimators\": {\"ids\": [\"fw\", \"bad\"], "
+             "\"external\": {\"bad\": {\"command\": [\"sh\", \"" + script + "\"], \"timeout_s\": 10}}}}, "
+             "\"cases\": [{\"name\": \"dlc\", \"file\": \"" + kDlc + "\"}]}");
+         return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
+       },
+       "case 'dlc', seed index 0: external estimator 'bad': step 0 \\(t = 0 s\\): .*received 'garbage'"},
       {"FlagsAloneStillNameTheFlags",
        [](const ScratchDir&) {
          return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--to", "1000"};
