@@ -205,6 +205,29 @@ TEST_F(PlotScript, AMeasuredLogsReferenceIsLabelledMeasured) {
   EXPECT_NE(svg.find("no sensor noise"), std::string::npos);  // preset none: the signals as they are
 }
 
+// Issue 27 class 6: the trace of an estimate-only run (a log without a reference, docs/formats.md) is
+// drawn: its β figure holds the estimates and no reference line, and no error figure is made (it was an
+// empty one); stderr says why, exit 0.
+TEST_F(PlotScript, AnEstimateOnlyTraceDrawsItsEstimatesWithoutAnErrorFigure) {
+  const fs::path trace = dir_ / "estimates.csv";
+  const auto o = sideslip("run data/examples/vbox_dlc_high_mu.vbo --config configs/examples/vbo_estimate_only.json "
+                          "--trace '" + trace.string() + "'");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const Result r = plot("--format svg --states ekf --out '" + dir_.string() + "' '" + trace.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("no reference in the trace (an estimate-only run)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "estimates_error.svg"));
+  for (const std::string name : {"estimates_beta.svg", "estimates_states_ekf.svg"}) {
+    const std::string svg = slurp(dir_ / name);
+    ASSERT_TRUE(is_svg(svg)) << name;
+    EXPECT_NE(svg.find("Proposed (EKF)"), std::string::npos) << name;
+    EXPECT_EQ(svg.find("Reference (measured)"), std::string::npos) << name;
+    EXPECT_EQ(svg.find("Truth (simulator)"), std::string::npos) << name;
+  }
+  EXPECT_NE(slurp(dir_ / "estimates_beta.svg").find("the log has no reference"), std::string::npos);
+}
+
 TEST_F(PlotScript, SweepBarChartShowsTheSeedsAndThePapersValues) {
   const fs::path sweep = dir_ / "sweep";
   const auto o = sideslip("sweep configs/paper.json --seeds 3 --jobs 2 --out '" + sweep.string() + "'");
