@@ -80,6 +80,12 @@ std::vector<std::string> sweep_vehicle_files(const SweepConfig& config) {
 }
 
 void run_sweep_command(const SweepArgs& args) {
+  if (args.jobs > kMaxSweepJobs) {
+    throw InputError(fmt::format(
+        "--jobs must be <= {} (got {}): threads beyond the cores add no speed (this machine has {}); the "
+        "outputs are the same for any --jobs",
+        kMaxSweepJobs, args.jobs, std::thread::hardware_concurrency()));
+  }
   SweepConfig config = load_sweep_config(args.config);
   if (args.seeds) {
     // The same cap as the config's "seeds" (sweep/sweep_config.hpp), so the flag cannot bypass it.
@@ -94,7 +100,8 @@ void run_sweep_command(const SweepArgs& args) {
     return;
   }
   SweepOptions options;
-  options.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.jobs = args.jobs > 0 ? args.jobs
+                              : std::min<std::size_t>(kMaxSweepJobs, std::max(1u, std::thread::hardware_concurrency()));
   if (args.shard) options.shard = parse_shard(*args.shard, "--shard");
   const std::string out = args.out.value_or(fmt::format("out/{}", config.name));
   const std::vector<std::string> inputs = sweep_input_files(args.config, config);

@@ -108,9 +108,13 @@ std::vector<std::string> write_sweep_outputs(const std::string& dir, const Sweep
           errors[i] = std::current_exception();
         }
       };
-      if (jobs > 1) {
+      if (jobs <= 1) {
+        format_and_write();
+        continue;
+      }
+      try {
         threads.emplace_back(format_and_write);
-      } else {
+      } catch (const std::system_error&) {  // no thread to spare (ulimit -u): written on this one
         format_and_write();
       }
     }

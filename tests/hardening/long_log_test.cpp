@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/address_sanitizer.hpp"
 #include "support/cli_runner.hpp"
 
 namespace sideslip::testing {
@@ -18,19 +19,6 @@ namespace {
 constexpr int kRows = 360000;  // one hour at 100 Hz
 constexpr double kStep_s = 0.01;
 constexpr std::size_t kStepsAtT = 90000;  // rows span 3599.99 s: floor(3599.99 / 0.04) + 1
-
-// g++ says __SANITIZE_ADDRESS__, clang (the sanitizer suite's compiler) __has_feature(address_sanitizer).
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kUnderAsan = true;  // shadow memory and the quarantine make RSS meaningless
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kUnderAsan = true;
-#else
-constexpr bool kUnderAsan = false;
-#endif
-#else
-constexpr bool kUnderAsan = false;
-#endif
 
 // A consistent plane trajectory in CarSim units: speed 72 km/h with a slow speed wave, a sinusoidal
 // yaw rate (never below the gate for long) and the lateral velocity of a steady bicycle model, with

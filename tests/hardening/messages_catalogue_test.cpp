@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bad_input_check.hpp"
+#include "support/address_sanitizer.hpp"
 #include "support/cli_runner.hpp"
 
 namespace sideslip::testing {
@@ -214,10 +215,11 @@ const std::vector<BadInput>& messages_catalogue() {
        },
        "identify: the front axle fit has R² .* \\(--min-r-squared\\).* \\(in the window 1\\.000 s to 8\\.000 s "
        "\\(--from/--to\\)\\)"},
-      // An external estimator's error in a sweep named neither the case nor the seed.
+      // An external estimator's error in a sweep named neither the case nor the seed. (The child reads on
+      // after its answer, so the tool's next write cannot meet a closed pipe first.)
       {"SweepExternalEstimatorErrorNamesTheRun",
        [](const ScratchDir& d) {
-         const std::string script = file(d, "garbage.sh", "read line\necho garbage\n");
+         const std::string script = file(d, "garbage.sh", "read line\necho garbage\ncat >/dev/null\n");
          const std::string c = file(
              d, "s.json",
              "{\"seeds\": 1, \"proposed\": \"fw\", \"run\": {\"estimators\": {\"ids\": [\"fw\", \"bad\"], "
@@ -226,6 +228,14 @@ const std::vector<BadInput>& messages_catalogue() {
          return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
        },
        "case 'dlc', seed index 0: external estimator 'bad': step 0 \\(t = 0 s\\): .*received 'garbage'"},
+      // --jobs over the process limit was "internal error: Resource temporarily unavailable".
+      {"SweepJobsAboveTheBound",
+       [](const ScratchDir& d) {
+         const std::string c =
+             file(d, "s.json", "{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}]}");
+         return std::vector<std::string>{"sweep", c, "--jobs", "1000", "--out", (d / "out").string()};
+       },
+       "--jobs must be <= 256 \\(got 1000\\): threads beyond the cores add no speed"},
       {"FlagsAloneStillNameTheFlags",
        [](const ScratchDir&) {
          return std::vector<std::string>{"run", kDlc, "--vehicle", kBigSuvFile, "--to", "1000"};
@@ -250,6 +260,25 @@ TEST(MessageCatalogueAccepted, UnitsRowWithOneOnAnUnmappedColumnGivesThePlainTab
   EXPECT_EQ(one.code, 0) << one.err;
   EXPECT_FALSE(plain.out.empty());
   EXPECT_EQ(one.out, plain.out);
+}
+
+// Worker threads the system cannot start (here: an address-space limit that holds 8 MiB stacks for
+// fewer than --jobs threads) leave the work to those that started: the sweep's files are those of
+// --jobs 1 byte for byte (it was "internal error: Resource temporarily unavailable", nothing written).
+TEST(MessageCatalogueAccepted, ThreadsTheSystemCannotStartLeaveTheWorkToTheOthers) {
+  if (kUnderAsan) GTEST_SKIP() << "AddressSanitizer's shadow memory does not fit under ulimit -v";
+  const ScratchDir dir("jobs_limit");
+  const std::string c = file(dir, "s.json",
+                             "{\"seeds\": 3, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}, {\"name\": "
+                             "\"b\", \"file\": \"" + kGoodCsv + "\"}]}");
+  const Outcome one = run_sideslip({"sweep", c, "--jobs", "1", "--out", (dir / "one").string()}, dir.path());
+  ASSERT_EQ(one.code, 0) << one.err;
+  // 300 MB of address space: the process and a few stacks, never 200 of them (1.6 GB).
+  const std::string command = "ulimit -v 300000 && '" + kExe + "' sweep '" + c + "' --jobs 200 --out '" +
+                              (dir / "limited").string() + "' 2>'" + (dir / "limited.err").string() + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0) << slurp(dir / "limited.err");
+  for (const std::string name : {"results.json", "results.csv", "tables.md", "manifest.json"})
+    EXPECT_EQ(slurp(dir / "limited" / name), slurp(dir / "one" / name)) << name;
 }
 
 TEST(MessageCatalogueAccepted, VboChannelUnitsOneLineShortWarns) {

@@ -28,6 +28,11 @@ std::vector<PlannedRun> plan_runs(const SweepConfig& config);
 inline constexpr std::size_t kMaxSweepRuns = 2'000'000;
 inline constexpr std::size_t kMaxSweepMemoryBytes = std::size_t{8} << 30;  // 8 GiB of the machine's 24
 
+// Worker threads of a sweep, at most (`--jobs`; the default, all cores, is held to it too). The runs are
+// CPU-bound: threads beyond the cores add no speed, only a stack each (8 MiB of address space) and the
+// risk of the process limit (`--jobs 1000` was an "internal error"). The outputs are the same for any count.
+inline constexpr std::size_t kMaxSweepJobs = 256;
+
 struct SweepWorkEstimate {
   std::size_t runs = 0;          // cases × grid points × seeds, saturating at SIZE_MAX
   std::size_t grid_points = 0;   // saturating

@@ -11,6 +11,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -90,7 +91,13 @@ void run_task_tree(const TaskTree& tree, std::size_t jobs, RootFn&& run_root, De
   } else {
     std::vector<std::jthread> pool;
     pool.reserve(threads);
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+    try {
+      for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      // A thread the system cannot start (the process limit, ulimit -u): the ones started do the work
+      // (results are stored by index, so they are the same), or this thread alone when none started.
+      if (pool.empty()) worker();
+    }
   }  // jthreads join here
   if (error) std::rethrow_exception(error);
 }
