@@ -14,7 +14,6 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "member_flag.hpp"
-#include "window_source.hpp"
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
@@ -25,6 +24,7 @@
 #include "sideslip/reports/identification_report.hpp"
 #include "sideslip/truth/truth_source.hpp"
 #include "used_files.hpp"
+#include "window_source.hpp"
 
 namespace sideslip::cli {
 namespace {
@@ -42,7 +42,8 @@ struct IdentifyOptions {
 // "the window 1.000 s to 1.480 s (--from/--to)" when a bound was set, else "" (the whole log).
 std::string window_description(const TimeWindow& window, const Trace& cut, const std::string& bounds_source) {
   if (!window.start_s && !window.end_s) return "";
-  return fmt::format("the window {:.3f} s to {:.3f} s ({})", cut.time_s.front(), cut.time_s.back(), bounds_source);
+  return fmt::format("the window {:.3f} s to {:.3f} s ({})", cut.time_s.front(), cut.time_s.back(),
+                     bounds_source);
 }
 
 // The fit on the window's samples. A window is what limits the samples, so its errors name it: a
@@ -53,11 +54,12 @@ StiffnessIdentification identify_in_window(const Trace& cut, double step_s, cons
                                            const std::string& window, const LogTruth& log) {
   if (window.empty()) return identify_cornering_stiffnesses(cut, step_s, vehicle, settings);
   if (cut.size() < settings.min_samples) {
-    throw InputError(fmt::format(
-        "{}: identify: {} holds {} samples at {:.6g} s, fewer than the {} a fit needs (--min-samples), whatever "
-        "their range: widen the window (the log runs from {:.3f} s to {:.3f} s)",
-        cut.source, window, cut.size(), step_s, settings.min_samples, log.trace.time_s.front(),
-        log.trace.time_s.back()));
+    throw InputError(
+        fmt::format("{}: identify: {} holds {} samples at {:.6g} s, fewer than the {} a fit needs "
+                    "(--min-samples), whatever "
+                    "their range: widen the window (the log runs from {:.3f} s to {:.3f} s)",
+                    cut.source, window, cut.size(), step_s, settings.min_samples, log.trace.time_s.front(),
+                    log.trace.time_s.back()));
   }
   try {
     return identify_cornering_stiffnesses(cut, step_s, vehicle, settings);
@@ -80,8 +82,9 @@ void identify(const IdentifyOptions& o) {
   const bool default_vehicle = !o.vehicle && config.vehicle_path == RunConfig{}.vehicle_path;
   const std::optional<std::string> config_file =
       o.config ? std::optional<std::string>(locate_input_file(*o.config)) : std::nullopt;
-  const std::string vehicle_path = require_input_file(config.vehicle_path, "vehicle file",
-                                                      vehicle_note(o.vehicle.has_value(), config.vehicle_path, config_file));
+  const std::string vehicle_path =
+      require_input_file(config.vehicle_path, "vehicle file",
+                         vehicle_note(o.vehicle.has_value(), config.vehicle_path, config_file));
   // Every file the command reads: the vehicle file it writes may never be one of them.
   std::vector<std::string> inputs = {locate_input_file(o.file), vehicle_path};
   if (config_file) inputs.push_back(*config_file);
@@ -103,8 +106,8 @@ void identify(const IdentifyOptions& o) {
   const UniformTruth truth = uniform_truth(log.trace, window, bounds_source);
   const Trace& uniform = truth.trace;
   const double step_s = truth.step_s;
-  const StiffnessIdentification id = identify_in_window(uniform, step_s, vehicle, o.settings,
-                                                        window_description(window, uniform, bounds_source), log);
+  const StiffnessIdentification id = identify_in_window(
+      uniform, step_s, vehicle, o.settings, window_description(window, uniform, bounds_source), log);
 
   // Whole N/rad: the interval is wider by orders of magnitude, and the file stays readable.
   const nlohmann::json fitted = with_cornering_stiffnesses(
@@ -135,7 +138,8 @@ void add_identify_command(CLI::App& app) {
       ->required();
   cmd->add_option("--config", options->config, "Run config JSON (its column map and vehicle are used)");
   cmd->add_option("--vehicle", options->vehicle, "Vehicle JSON to start from (default: the config's)");
-  cmd->add_option("-o,--output", options->out, "Vehicle JSON to write, with the fitted stiffnesses (missing directories are created)")
+  cmd->add_option("-o,--output", options->out,
+                  "Vehicle JSON to write, with the fitted stiffnesses (missing directories are created)")
       ->required();
   cmd->add_option("--format", options->format, "Report: table (stderr, default) or json (stdout)")
       ->check(one_of("--format", {"table", "json"}));

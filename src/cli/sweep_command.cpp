@@ -18,14 +18,13 @@
 #include "estimator_input_files.hpp"
 #include "sideslip/config/sweep_config.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/data_files.hpp"
+#include "sideslip/reports/sweep_manifest.hpp"
 #include "sideslip/reports/sweep_output.hpp"
 #include "sideslip/reports/sweep_output_lock.hpp"
 #include "sideslip/sweep/sweep.hpp"
-#include "sideslip/config/sweep_config.hpp"
 #include "used_files.hpp"
-#include "sideslip/formats/atomic_file.hpp"
-#include "sideslip/reports/sweep_manifest.hpp"
 #include "whole_number_flag.hpp"
 
 namespace sideslip::cli {
@@ -100,8 +99,9 @@ void run_sweep_command(const SweepArgs& args) {
     return;
   }
   SweepOptions options;
-  options.jobs = args.jobs > 0 ? args.jobs
-                              : std::min<std::size_t>(kMaxSweepJobs, std::max(1u, std::thread::hardware_concurrency()));
+  options.jobs =
+      args.jobs > 0 ? args.jobs
+                    : std::min<std::size_t>(kMaxSweepJobs, std::max(1u, std::thread::hardware_concurrency()));
   if (args.shard) options.shard = parse_shard(*args.shard, "--shard");
   const std::string out = args.out.value_or(fmt::format("out/{}", config.name));
   const std::vector<std::string> inputs = sweep_input_files(args.config, config);

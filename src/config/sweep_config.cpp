@@ -71,7 +71,8 @@ SimulatedCase simulated_case_from_json(JsonObjectReader& r) {
     if (!s.vehicle_simulation_patch.is_object())
       r.fail("vehicle_simulation_patch", "expected an object (a JSON merge patch of the simulation section)");
   }
-  s.accelerometer_rotation_terms = r.boolean_or("accelerometer_rotation_terms", s.accelerometer_rotation_terms);
+  s.accelerometer_rotation_terms =
+      r.boolean_or("accelerometer_rotation_terms", s.accelerometer_rotation_terms);
   s.skip_if_spun_out = r.boolean_or("skip_if_spun_out", s.skip_if_spun_out);
   r.finish();
   return s;
@@ -237,7 +238,8 @@ SweepConfig sweep_config_from_json(const nlohmann::json& j, const std::string& s
     axis.key = ar.string("key");
     // A dotted key becomes one nested object per component (nested_object): the JSON nesting limit.
     if (static_cast<std::size_t>(std::count(axis.key.begin(), axis.key.end(), '.')) >= kMaxJsonNestingDepth)
-      ar.fail("key", fmt::format("more than {} dotted components (the JSON nesting limit)", kMaxJsonNestingDepth));
+      ar.fail("key",
+              fmt::format("more than {} dotted components (the JSON nesting limit)", kMaxJsonNestingDepth));
     const nlohmann::json& values = ar.value("values");
     if (!values.is_array() || values.empty()) ar.fail("values", "expected a non-empty array");
     axis.values.assign(values.begin(), values.end());
@@ -357,7 +359,8 @@ RunConfig scenario_run_config(const SweepConfig& c, std::size_t case_index, std:
   const SweepCase& sc = c.cases.at(case_index);
   RunConfig run = c.run;
   if (!sc.run_patch.empty())
-    run = apply_run_patch(sc.run_patch, c.name, fmt::format("cases[{}].run", case_index), run, c.paths_directory);
+    run = apply_run_patch(sc.run_patch, c.name, fmt::format("cases[{}].run", case_index), run,
+                          c.paths_directory);
   const std::vector<nlohmann::json> values = grid_point_values(c, point);
   double noise_scale = 1.0;
   for (std::size_t a = 0; a < c.grid.size(); ++a) {

@@ -270,10 +270,9 @@ ManeuverTable parse_maneuver_csv(std::string_view text, const std::string& sourc
       // A bad cell is an error only if the column is used (trace_from_table): the first one of each
       // column is kept, its value is NaN.
       if (status != NumberStatus::kOk && table.cell_errors[c].empty()) {
-        table.cell_errors[c] =
-            fmt::format("{}:{}:{}: {}: '{}' (column '{}')", source, line.number, cells[c].column,
-                        number_problem(status),
-                        quoted_for_message(cells[c].text), quoted_for_message(table.names[c]));
+        table.cell_errors[c] = fmt::format(
+            "{}:{}:{}: {}: '{}' (column '{}')", source, line.number, cells[c].column, number_problem(status),
+            quoted_for_message(cells[c].text), quoted_for_message(table.names[c]));
       }
       if (stored[c]) table.columns[c].push_back(status == NumberStatus::kOk ? value : std::nan(""));
     }

@@ -37,7 +37,9 @@ bool is_valid_utf8(std::string_view text) {
 }
 
 std::string_view wide_unicode_encoding(std::string_view text) {
-  const auto byte = [&](std::size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0x100u; };
+  const auto byte = [&](std::size_t i) {
+    return i < text.size() ? static_cast<unsigned char>(text[i]) : 0x100u;
+  };
   const unsigned b0 = byte(0), b1 = byte(1), b2 = byte(2), b3 = byte(3);
   // Byte-order marks (U+FEFF); UTF-32 LE's mark begins with UTF-16 LE's, so it is tested first.
   if (b0 == 0x00 && b1 == 0x00 && b2 == 0xFE && b3 == 0xFF) return "UTF-32 (big-endian)";

@@ -110,16 +110,16 @@ class SiColumns {
     if (!file_unit || !unit_fits_signal(s, *file_unit)) {
       throw InputError(fmt::format(
           "{}:{}:{}: {}: {} '{}' for column '{}' (signal '{}'; known: {})", table_.source, line, column,
-          table_.units_name, file_unit ? "unit of the wrong kind" : "unknown unit", quoted_for_message(written),
-          quoted_for_message(spec.column), signal_key(s), known_units_for(s)));
+          table_.units_name, file_unit ? "unit of the wrong kind" : "unknown unit",
+          quoted_for_message(written), quoted_for_message(spec.column), signal_key(s), known_units_for(s)));
     }
     const bool map_is_default =
         find_unit(default_unit(s)) && same_unit(*find_unit(default_unit(s)), *map_unit);
     if (!map_is_default && !same_unit(*file_unit, *map_unit)) {
-      throw InputError(
-          fmt::format("{}:{}:{}: column '{}': the {} says '{}' but the column map says '{}'", table_.source,
-                      line, column, quoted_for_message(spec.column), table_.units_name,
-                      quoted_for_message(written), quoted_for_message(spec.unit)));
+      throw InputError(fmt::format("{}:{}:{}: column '{}': the {} says '{}' but the column map says '{}'",
+                                   table_.source, line, column, quoted_for_message(spec.column),
+                                   table_.units_name, quoted_for_message(written),
+                                   quoted_for_message(spec.unit)));
     }
     return *file_unit;
   }
@@ -316,11 +316,12 @@ Trace trace_from_table(const ManeuverTable& table, const ColumnMap& map, const V
     if (index < table.units.size()) {
       const auto file_unit = find_unit(table.units[index]);
       if (file_unit && file_unit->name != unit->name) {
-        throw InputError(fmt::format(
-            "{}:{}:{}: column '{}': the {} says '{}' but estimators.recorded.{} says '{}'", table.source,
-            index < table.unit_lines.size() ? table.unit_lines[index] : 0,
-            index < table.unit_columns.size() ? table.unit_columns[index] : 0, quoted_for_message(spec.column),
-            table.units_name, quoted_for_message(table.units[index]), id, quoted_for_message(spec.unit)));
+        throw InputError(
+            fmt::format("{}:{}:{}: column '{}': the {} says '{}' but estimators.recorded.{} says '{}'",
+                        table.source, index < table.unit_lines.size() ? table.unit_lines[index] : 0,
+                        index < table.unit_columns.size() ? table.unit_columns[index] : 0,
+                        quoted_for_message(spec.column), table.units_name,
+                        quoted_for_message(table.units[index]), id, quoted_for_message(spec.unit)));
       }
     }
     std::vector<double> beta(table.columns[index]);

@@ -175,11 +175,10 @@ ManeuverTable parse_vbo(std::string_view text, const std::string& source) {
                                  source, header_line, header_count, names_it->number, width));
   }
   // [channel units]: aligned with [header] when it has a line (blank or not) for every channel; the
-  // lines after those must be blank. Racelogic's own files may list units for the module channels only:
-  // then the alignment is unknown and no unit is used.
-  // Each unit is located by its own line, so a misaligned section is reported where it goes wrong.
-  // A section with fewer lines is read past, but never silently (issue 27: one line short, the units of
-  // the next channel were lost and m/s² read as g): a consistency warning names its lines.
+  // lines after those must be blank. Each unit is located by its own line, so a misaligned section is
+  // reported where a unit lands on a signal of another kind. Racelogic's own files may list units for
+  // the module channels only: then the alignment is unknown and no unit is used, never silently (issue
+  // 27: a section one line short was skipped, and m/s² read as g): a consistency warning names its lines.
   table.units_name = "section [channel units]";
   if (units.size() >= width) {
     for (std::size_t i = width; i < units.size(); ++i) {
@@ -194,7 +193,8 @@ ManeuverTable parse_vbo(std::string_view text, const std::string& source) {
       table.unit_lines.push_back(units[i].number);
       table.unit_columns.push_back(std::min(text.find_first_not_of(" \t"), text.size()) + 1);
     }
-  } else if (std::any_of(units.begin(), units.end(), [](const NumberedLine& l) { return !trimmed(l.text).empty(); })) {
+  } else if (std::any_of(units.begin(), units.end(),
+                         [](const NumberedLine& l) { return !trimmed(l.text).empty(); })) {
     table.reader_findings.push_back(fmt::format(
         "line {}: section [channel units] has {} lines for the {} channels of [header] (line {}), so which "
         "unit is whose is unknown and none is used (the column map's units are): if a line is missing, add "

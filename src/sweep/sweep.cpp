@@ -345,12 +345,13 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
         RunOutcome outcome = run_pipeline(t.at_period, t.vehicle, s.run, estimators, p.seed_index, t.source);
         calibration = outcome.calibration;
         // No scored step (settling time ≥ the maneuver): not scored rather than zeros (docs/hardening.md).
-        const bool scored = !outcome.result.metrics.empty() && outcome.result.metrics.front().counts.steps > 0;
+        const bool scored =
+            !outcome.result.metrics.empty() && outcome.result.metrics.front().counts.steps > 0;
         // Every step invalid for every estimator (faults, or the speed below the minimum): errors of the
         // held initial state, never scored as if they were estimates (as `sideslip run` refuses it).
         const auto& ms = outcome.result.metrics;
-        if (scored &&
-            std::all_of(ms.begin(), ms.end(), [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
+        if (scored && std::all_of(ms.begin(), ms.end(),
+                                  [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
           throw InputError(fmt::format(
               "no valid step to score: every scored step of every estimator was a fault ({} of {}) or below "
               "the estimator's minimum speed ({} of {}, estimators.min_speed_mps)",

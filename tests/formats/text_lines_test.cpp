@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include "sideslip/error.hpp"
-#include "sideslip/formats/text_encoding.hpp"
-
 #include <string>
 #include <vector>
+
+#include "sideslip/error.hpp"
+#include "sideslip/formats/text_encoding.hpp"
 
 namespace sideslip {
 namespace {
@@ -64,12 +64,14 @@ TEST(TextEncoding, WideUnicodeIsNamedFromTheMarkOrTheNuls) {
           utf8_text_of(wide, "w.csv");
           ADD_FAILURE() << "accepted " << e.name;
         } catch (const InputError& error) {
-          EXPECT_EQ(std::string(error.what()), std::string("w.csv: the file is ") + e.name + "; save it as UTF-8");
+          EXPECT_EQ(std::string(error.what()),
+                    std::string("w.csv: the file is ") + e.name + "; save it as UTF-8");
         }
       }
     }
   }
-  for (const std::string text : {"Time, Vx\n", "\xEF\xBB\xBFTime, Vx\n", "\xB0/s\n", "", "T", "Ti", "\xFF\xFF\xFF\xFF"})
+  for (const std::string text :
+       {"Time, Vx\n", "\xEF\xBB\xBFTime, Vx\n", "\xB0/s\n", "", "T", "Ti", "\xFF\xFF\xFF\xFF"})
     EXPECT_EQ(wide_unicode_encoding(text), "") << text;
   EXPECT_EQ(utf8_text_of("\xEF\xBB\xBFTime", "a.csv"), "Time");
 }

@@ -56,7 +56,6 @@ std::string sine_log_with_unit(const std::string& unit, bool extra_column) {
   return out;
 }
 
-
 const std::vector<BadInput>& messages_catalogue() {
   static const std::vector<BadInput> cases = {
       // "must be <= 18446744073709551615 (got 1000.0)" for a count well inside the bound.
@@ -122,8 +121,8 @@ const std::vector<BadInput>& messages_catalogue() {
        "w\\.csv: the file is UTF-32 \\(big-endian\\)"},
       {"Utf16VboLog",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"run", file(d, "w.vbo", wide_text(slurp(kVboExample), 2, true, true)),
-                                         "--config", kVboConfig};
+         return std::vector<std::string>{
+             "run", file(d, "w.vbo", wide_text(slurp(kVboExample), 2, true, true)), "--config", kVboConfig};
        },
        "w\\.vbo: the file is UTF-16 \\(little-endian\\)"},
       {"Utf16RunConfig",
@@ -140,9 +139,10 @@ const std::vector<BadInput>& messages_catalogue() {
        "v\\.json: the file is UTF-16 \\(big-endian\\)"},
       {"Utf16SweepConfig",
        [](const ScratchDir& d) {
-         const std::string c = file(
-             d, "s.json",
-             wide_text("{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}]}", 2, true, true));
+         const std::string c =
+             file(d, "s.json",
+                  wide_text("{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}]}", 2,
+                            true, true));
          return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
        },
        "s\\.json: the file is UTF-16 \\(little-endian\\)"},
@@ -164,7 +164,8 @@ const std::vector<BadInput>& messages_catalogue() {
       // A VBO [channel units] section with a line missing was reported at line 0:0 as a "units row".
       {"VboChannelUnitsMisaligned",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"run", file(d, "m.vbo", text_without_line(slurp(kVboExample), 29)), "--config", kVboConfig};
+         return std::vector<std::string>{"run", file(d, "m.vbo", text_without_line(slurp(kVboExample), 29)),
+                                         "--config", kVboConfig};
        },
        "m\\.vbo:32:1: section \\[channel units\\]: unit of the wrong kind 'g' for column 'Yaw_Rate'"},
       // One line short and no blank line after it (the [channel units] of lines 22-39 without 29 and 40):
@@ -173,18 +174,19 @@ const std::vector<BadInput>& messages_catalogue() {
        [](const ScratchDir& d) {
          std::string config = slurp(kVboConfig);
          config.insert(config.find('{') + 1, "\"input\": {\"consistency\": \"strict\"},");
-         return std::vector<std::string>{"run", file(d, "s.vbo", text_without_line(text_without_line(slurp(kVboExample), 40), 29)), "--config",
-                                         file(d, "c.json", config)};
+         return std::vector<std::string>{
+             "run", file(d, "s.vbo", text_without_line(text_without_line(slurp(kVboExample), 40), 29)),
+             "--config", file(d, "c.json", config)};
        },
        "s\\.vbo: inconsistent input \\(input\\.consistency: strict\\): line 22: section \\[channel units\\] "
        "has 16 lines for the 17 channels"},
       // A typo in a sweep's vehicle patch was blamed on the untouched vehicle file.
       {"SweepVehiclePatchTypo",
        [](const ScratchDir& d) {
-         const std::string c =
-             file(d, "s.json",
-                  "{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"simulate\": {\"maneuver\": \"dlc\", "
-                  "\"speed_kmh\": 80, \"vehicle_simulation_patch\": {\"tire\": {\"shape_lateal\": 1.15}}}}]}");
+         const std::string c = file(
+             d, "s.json",
+             "{\"seeds\": 1, \"cases\": [{\"name\": \"a\", \"simulate\": {\"maneuver\": \"dlc\", "
+             "\"speed_kmh\": 80, \"vehicle_simulation_patch\": {\"tire\": {\"shape_lateal\": 1.15}}}}]}");
          return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
        },
        "s\\.json: key 'cases\\[0\\]\\.simulate\\.vehicle_simulation_patch' applied to .*big_suv\\.json: key "
@@ -204,16 +206,20 @@ const std::vector<BadInput>& messages_catalogue() {
       {"IdentifyConfigWindowShorterThanMinSamples",
        [](const ScratchDir& d) {
          const std::string c = file(d, "c.json", "{\"window\": {\"start_s\": 2, \"end_s\": 3}}");
-         return std::vector<std::string>{"identify", kGoodCsv, "--config", c, "-o", (d / "fit.json").string()};
+         return std::vector<std::string>{"identify", kGoodCsv, "--config",
+                                         c,          "-o",     (d / "fit.json").string()};
        },
-       "bicycle_sine_0p025\\.csv: identify: the window 2\\.000 s to 3\\.000 s \\(key 'window'\\) holds 41 samples "
+       "bicycle_sine_0p025\\.csv: identify: the window 2\\.000 s to 3\\.000 s \\(key 'window'\\) holds 41 "
+       "samples "
        "at 0\\.025 s, fewer than the 100 a fit needs \\(--min-samples\\)"},
       {"IdentifyFitErrorInAWindowNamesIt",
        [](const ScratchDir& d) {
-         return std::vector<std::string>{"identify", kGoodCsv,  "--from", "1", "--min-r-squared", "0.99999999",
-                                         "-o",       (d / "fit.json").string()};
+         return std::vector<std::string>{
+             "identify",        kGoodCsv,     "--from", "1",
+             "--min-r-squared", "0.99999999", "-o",     (d / "fit.json").string()};
        },
-       "identify: the front axle fit has R² .* \\(--min-r-squared\\).* \\(in the window 1\\.000 s to 8\\.000 s "
+       "identify: the front axle fit has R² .* \\(--min-r-squared\\).* \\(in the window 1\\.000 s to 8\\.000 "
+       "s "
        "\\(--from/--to\\)\\)"},
       // An external estimator's error in a sweep named neither the case nor the seed. (The child reads on
       // after its answer, so the tool's next write cannot meet a closed pipe first.)
@@ -223,8 +229,11 @@ const std::vector<BadInput>& messages_catalogue() {
          const std::string c = file(
              d, "s.json",
              "{\"seeds\": 1, \"proposed\": \"fw\", \"run\": {\"estimators\": {\"ids\": [\"fw\", \"bad\"], "
-             "\"external\": {\"bad\": {\"command\": [\"sh\", \"" + script + "\"], \"timeout_s\": 10}}}}, "
-             "\"cases\": [{\"name\": \"dlc\", \"file\": \"" + kDlc + "\"}]}");
+             "\"external\": {\"bad\": {\"command\": [\"sh\", \"" +
+                 script +
+                 "\"], \"timeout_s\": 10}}}}, "
+                 "\"cases\": [{\"name\": \"dlc\", \"file\": \"" +
+                 kDlc + "\"}]}");
          return std::vector<std::string>{"sweep", c, "--out", (d / "out").string()};
        },
        "case 'dlc', seed index 0: external estimator 'bad': step 0 \\(t = 0 s\\): .*received 'garbage'"},
@@ -269,8 +278,10 @@ TEST(MessageCatalogueAccepted, ThreadsTheSystemCannotStartLeaveTheWorkToTheOther
   if (kUnderAsan) GTEST_SKIP() << "AddressSanitizer's shadow memory does not fit under ulimit -v";
   const ScratchDir dir("jobs_limit");
   const std::string c = file(dir, "s.json",
-                             "{\"seeds\": 3, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc + "\"}, {\"name\": "
-                             "\"b\", \"file\": \"" + kGoodCsv + "\"}]}");
+                             "{\"seeds\": 3, \"cases\": [{\"name\": \"a\", \"file\": \"" + kDlc +
+                                 "\"}, {\"name\": "
+                                 "\"b\", \"file\": \"" +
+                                 kGoodCsv + "\"}]}");
   const Outcome one = run_sideslip({"sweep", c, "--jobs", "1", "--out", (dir / "one").string()}, dir.path());
   ASSERT_EQ(one.code, 0) << one.err;
   // 300 MB of address space: the process and a few stacks, never 200 of them (1.6 GB).
@@ -283,12 +294,14 @@ TEST(MessageCatalogueAccepted, ThreadsTheSystemCannotStartLeaveTheWorkToTheOther
 
 TEST(MessageCatalogueAccepted, VboChannelUnitsOneLineShortWarns) {
   const ScratchDir dir("vbo_short");
-  const std::string vbo = file(dir, "s.vbo", text_without_line(text_without_line(slurp(kVboExample), 40), 29));
+  const std::string vbo =
+      file(dir, "s.vbo", text_without_line(text_without_line(slurp(kVboExample), 40), 29));
   const Outcome o = run_sideslip({"run", vbo, "--config", kVboConfig}, dir.path());
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_FALSE(o.out.empty());
-  EXPECT_TRUE(contains_regex(o.err, "sideslip: warning: .*s\\.vbo: line 22: section \\[channel units\\] has 16 "
-                                    "lines for the 17 channels of \\[header\\] \\(line 3\\)"))
+  EXPECT_TRUE(contains_regex(o.err,
+                             "sideslip: warning: .*s\\.vbo: line 22: section \\[channel units\\] has 16 "
+                             "lines for the 17 channels of \\[header\\] \\(line 3\\)"))
       << o.err;
   // The complete section warns of nothing.
   const Outcome complete = run_sideslip({"run", kVboExample, "--config", kVboConfig}, dir.path());

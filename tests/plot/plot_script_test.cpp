@@ -210,8 +210,10 @@ TEST_F(PlotScript, AMeasuredLogsReferenceIsLabelledMeasured) {
 // empty one); stderr says why, exit 0.
 TEST_F(PlotScript, AnEstimateOnlyTraceDrawsItsEstimatesWithoutAnErrorFigure) {
   const fs::path trace = dir_ / "estimates.csv";
-  const auto o = sideslip("run data/examples/vbox_dlc_high_mu.vbo --config configs/examples/vbo_estimate_only.json "
-                          "--trace '" + trace.string() + "'");
+  const auto o = sideslip(
+      "run data/examples/vbox_dlc_high_mu.vbo --config configs/examples/vbo_estimate_only.json "
+      "--trace '" +
+      trace.string() + "'");
   ASSERT_EQ(o.code, 0) << o.err;
   const Result r = plot("--format svg --states ekf --out '" + dir_.string() + "' '" + trace.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -275,7 +277,8 @@ class PlotGridSweep : public PlotScript {
       "grid": [{"key": "noise_scale", "values": [0.5, 1, 2]}],
       "tables": [{"title": "high", "paper_table": 1, "rows": [{"label": "DLC", "case": "dlc"},
                                                               {"label": "slalom", "case": "slalom"}]}]})");
-    const auto o = sideslip("sweep '" + config.string() + "' --jobs 2 --out '" + (dir_ / "grid").string() + "'");
+    const auto o =
+        sideslip("sweep '" + config.string() + "' --jobs 2 --out '" + (dir_ / "grid").string() + "'");
     EXPECT_EQ(o.code, 0) << o.err;
     return dir_ / "grid" / "results.json";
   }
@@ -286,11 +289,12 @@ TEST_F(PlotGridSweep, TheBarChartNamesItsGridPointAndItsNoise) {
   const Result first = plot("--format svg --bars '" + results.string() + "' --out '" + dir_.string() + "'");
   ASSERT_EQ(first.code, 0) << first.err;
   std::string svg = slurp(dir_ / "errors_bar.svg");
-  EXPECT_NE(svg.find("grid point 0 of 0-2: noise_scale=0.5 (the first; --grid-point chooses)"), std::string::npos);
+  EXPECT_NE(svg.find("grid point 0 of 0-2: noise_scale=0.5 (the first; --grid-point chooses)"),
+            std::string::npos);
   // The noise the runs had: the config's σ × 0.5.
   EXPECT_NE(svg.find("noise σ gyro 0.1 deg/s, acc 0.03 m/s², steer 0.05 deg"), std::string::npos);
-  const Result chosen =
-      plot("--format svg --grid-point noise_scale=2 --bars '" + results.string() + "' --out '" + dir_.string() + "'");
+  const Result chosen = plot("--format svg --grid-point noise_scale=2 --bars '" + results.string() +
+                             "' --out '" + dir_.string() + "'");
   ASSERT_EQ(chosen.code, 0) << chosen.err;
   svg = slurp(dir_ / "errors_bar.svg");
   EXPECT_NE(svg.find("grid point 2 of 0-2: noise_scale=2"), std::string::npos);
@@ -307,8 +311,10 @@ TEST_F(PlotGridSweep, ErrorsAgainstAGridAxisWithThePapersValueAtItsNoise) {
   EXPECT_FALSE(fs::exists(dir_ / "errors_bar.svg"));  // --against draws its figure only
   const std::string svg = slurp(dir_ / "errors_vs_noise_scale.svg");
   ASSERT_TRUE(is_svg(svg));
-  EXPECT_NE(svg.find("|β̂ − β| against noise_scale, mean across 3 seeds (base seed 1) ± 95 % CI"), std::string::npos);
-  for (const char* words : {"dlc: max", "slalom: mean", "Proposed (EKF), paper", "Aoki, paper", "at noise_scale 1"})
+  EXPECT_NE(svg.find("|β̂ − β| against noise_scale, mean across 3 seeds (base seed 1) ± 95 % CI"),
+            std::string::npos);
+  for (const char* words :
+       {"dlc: max", "slalom: mean", "Proposed (EKF), paper", "Aoki, paper", "at noise_scale 1"})
     EXPECT_NE(svg.find(words), std::string::npos) << words;
 }
 

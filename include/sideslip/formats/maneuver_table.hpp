@@ -9,12 +9,12 @@
 namespace sideslip {
 
 struct ManeuverTable {
-  std::string source;                        // file name for messages
-  std::vector<std::string> names;            // header, first is "Time"
-  std::vector<std::string> units;            // optional units row (empty when absent)
-  std::vector<std::size_t> unit_columns;     // 1-based character column of each units-row entry
-  std::vector<std::size_t> unit_lines;       // 1-based file line of each units entry (a VBO has one a line)
-  std::string units_name = "units row";      // what holds the units, for messages
+  std::string source;                     // file name for messages
+  std::vector<std::string> names;         // header, first is "Time"
+  std::vector<std::string> units;         // optional units row (empty when absent)
+  std::vector<std::size_t> unit_columns;  // 1-based character column of each units-row entry
+  std::vector<std::size_t> unit_lines;    // 1-based file line of each units entry (a VBO has one a line)
+  std::string units_name = "units row";   // what holds the units, for messages
   // What the reader noticed but could read past, for the log's consistency warnings
   // (truth/log_consistency.hpp; an error with input.consistency: strict), without the file's name.
   std::vector<std::string> reader_findings;
