@@ -53,29 +53,21 @@ std::string straight_log() {
 // tests/data/bicycle_sine_0p025.csv with the Ay column (the 7th) replaced by a signal of another
 // frequency: the axle forces no longer follow the slip angles.
 std::string foreign_ay_log() {
-  const std::string text = slurp(kGoodCsv);
-  std::string out;
-  std::size_t begin = 0;
-  for (int line = 0; begin < text.size(); ++line) {
-    const std::size_t end = text.find('\n', begin);
-    std::string row = text.substr(begin, end - begin);
-    begin = end == std::string::npos ? text.size() : end + 1;
-    if (line >= 2) {
-      std::vector<std::string> cells;
-      std::size_t b = 0;
-      while (true) {
-        const std::size_t c = row.find(',', b);
-        cells.push_back(row.substr(b, c == std::string::npos ? std::string::npos : c - b));
-        if (c == std::string::npos) break;
-        b = c + 1;
-      }
-      cells[6] = " " + std::to_string(0.2 * std::sin(5.3 * (line - 2) * 0.025));
-      row.clear();
-      for (std::size_t i = 0; i < cells.size(); ++i) row += (i ? "," : "") + cells[i];
+  return with_lines_edited(slurp(kGoodCsv), [](int line, const std::string& row) {
+    if (line < 2) return row;
+    std::vector<std::string> cells;
+    std::size_t b = 0;
+    while (true) {
+      const std::size_t c = row.find(',', b);
+      cells.push_back(row.substr(b, c == std::string::npos ? std::string::npos : c - b));
+      if (c == std::string::npos) break;
+      b = c + 1;
     }
-    out += row + "\n";
-  }
-  return out;
+    cells[6] = " " + std::to_string(0.2 * std::sin(5.3 * (line - 2) * 0.025));
+    std::string edited;
+    for (std::size_t i = 0; i < cells.size(); ++i) edited += (i ? "," : "") + cells[i];
+    return edited;
+  });
 }
 
 const std::vector<BadInput>& catalogue() {

@@ -20,7 +20,9 @@ namespace sideslip::testing {
 inline const std::string kGoodCsv = kSineLogFile;
 inline const std::string kDlc = kSourceDir + "/data/maneuvers/dlc_high_mu.csv";
 inline const std::string kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
-inline std::vector<std::string> run_csv(const std::string& csv) { return {"run", csv, "--vehicle", kBigSuvFile}; }
+inline std::vector<std::string> run_csv(const std::string& csv) {
+  return {"run", csv, "--vehicle", kBigSuvFile};
+}
 
 // One catalogue entry: `make` writes its files into the scratch dir and returns the arguments;
 // `location` is a regex the single error line must contain.
@@ -31,6 +33,19 @@ struct BadInput {
 };
 
 inline void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
+// `text` with each line (0-based index, without its '\n') replaced by edit(index, line), each ended by '\n'.
+inline std::string with_lines_edited(const std::string& text,
+                                     const std::function<std::string(int, const std::string&)>& edit) {
+  std::string out;
+  std::size_t begin = 0;
+  for (int line = 0; begin < text.size(); ++line) {
+    const std::size_t end = text.find('\n', begin);
+    out += edit(line, text.substr(begin, end - begin)) + "\n";
+    begin = end == std::string::npos ? text.size() : end + 1;
+  }
+  return out;
+}
 
 inline std::string file(const ScratchDir& dir, const std::string& name, const std::string& content) {
   const fs::path p = dir / name;

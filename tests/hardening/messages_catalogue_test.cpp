@@ -41,19 +41,11 @@ std::string text_without_line(const std::string& text, std::size_t number) {
 // The README's first log with its units row's last entry (AVy_R2's 'rpm', a wheel speed the default map
 // reads) replaced by `unit`, or with an extra unmapped column 'Count' whose unit is `unit`.
 std::string sine_log_with_unit(const std::string& unit, bool extra_column) {
-  const std::string text = slurp(kGoodCsv);
-  std::string out;
-  std::size_t begin = 0;
-  for (int line = 0; begin < text.size(); ++line) {
-    const std::size_t end = text.find('\n', begin);
-    std::string row = text.substr(begin, end - begin);
-    begin = end + 1;
-    if (line == 0 && extra_column) row += ", Count";
-    if (line == 1) row = extra_column ? row + ", " + unit : row.substr(0, row.rfind(", ") + 2) + unit;
-    if (line >= 2 && extra_column) row += ", 7";
-    out += row + "\n";
-  }
-  return out;
+  return with_lines_edited(slurp(kGoodCsv), [&](int line, const std::string& row) {
+    if (line == 1) return extra_column ? row + ", " + unit : row.substr(0, row.rfind(", ") + 2) + unit;
+    if (!extra_column) return row;
+    return row + (line == 0 ? ", Count" : ", 7");
+  });
 }
 
 const std::vector<BadInput>& messages_catalogue() {
