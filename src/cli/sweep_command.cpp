@@ -18,14 +18,13 @@
 #include "estimator_input_files.hpp"
 #include "sideslip/config/sweep_config.hpp"
 #include "sideslip/error.hpp"
+#include "sideslip/formats/atomic_file.hpp"
 #include "sideslip/formats/data_files.hpp"
+#include "sideslip/reports/sweep_manifest.hpp"
 #include "sideslip/reports/sweep_output.hpp"
 #include "sideslip/reports/sweep_output_lock.hpp"
 #include "sideslip/sweep/sweep.hpp"
-#include "sideslip/config/sweep_config.hpp"
 #include "used_files.hpp"
-#include "sideslip/formats/atomic_file.hpp"
-#include "sideslip/reports/sweep_manifest.hpp"
 #include "whole_number_flag.hpp"
 
 namespace sideslip::cli {
@@ -86,6 +85,12 @@ std::vector<std::string> sweep_vehicle_files(const SweepConfig& config) {
 }
 
 void run_sweep_command(const SweepArgs& args) {
+  if (args.jobs > kMaxSweepJobs) {
+    throw InputError(fmt::format(
+        "--jobs must be <= {} (got {}): threads beyond the cores add no speed (this machine has {}); the "
+        "outputs are the same for any --jobs",
+        kMaxSweepJobs, args.jobs, std::thread::hardware_concurrency()));
+  }
   SweepConfig config = load_sweep_config(args.config);
   if (args.seeds) {
     // The same cap as the config's "seeds" (sweep/sweep_config.hpp), so the flag cannot bypass it.
@@ -100,7 +105,9 @@ void run_sweep_command(const SweepArgs& args) {
     return;
   }
   SweepOptions options;
-  options.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.jobs =
+      args.jobs > 0 ? args.jobs
+                    : std::min<std::size_t>(kMaxSweepJobs, std::max(1u, std::thread::hardware_concurrency()));
   if (args.shard) options.shard = parse_shard(*args.shard, "--shard");
   const std::string out = args.out.value_or(fmt::format("out/{}", config.name));
   const std::vector<std::string> inputs = sweep_input_files(args.config, config);

@@ -1,6 +1,7 @@
 #include "sideslip/sweep/sweep.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,6 +40,7 @@ struct Scenario {
 struct Truth {
   std::string case_name;
   std::size_t case_index = 0;
+  std::string patch_origin;                 // SimulationNames::patch: the keys its vehicle patch comes from
   std::string file;                         // or
   std::optional<SimulatedCase> simulation;  // simulated, or
   std::optional<ReplayCase> replay;         // a log replayed on the simulator
@@ -94,6 +96,27 @@ VehicleFile load_vehicle_for(const std::string& path, const std::string& case_na
   }
 }
 
+// "case 'dlc', seed index 3" (", grid point mu=0.5" with a grid): one run of the sweep, in messages.
+std::string run_name(const SweepConfig& config, const PlannedRun& p) {
+  const std::string point = grid_point_label(config, p.grid_point);
+  return fmt::format("case '{}', seed index {}{}", config.cases[p.case_index].name, p.seed_index,
+                     point.empty() ? "" : ", grid point " + point);
+}
+
+// "s.json: key 'cases[0].simulate.vehicle_simulation_patch' and grid point simulation.tire.mu=1.1": the
+// keys of the config that patch case c's simulated vehicle at grid point g.
+std::string vehicle_patch_origin(const SweepConfig& config, std::size_t c, std::size_t g) {
+  std::vector<std::string> parts;
+  const std::optional<SimulatedCase>& simulate = config.cases[c].simulate;
+  if (simulate && !simulate->vehicle_simulation_patch.empty())
+    parts.push_back(fmt::format("key 'cases[{}].simulate.vehicle_simulation_patch'", c));
+  if (std::any_of(config.grid.begin(), config.grid.end(),
+                  [](const GridAxis& axis) { return axis.key.starts_with("simulation."); }))
+    parts.push_back(fmt::format("grid point {}", grid_point_label(config, g)));
+  if (parts.empty()) return "";
+  return fmt::format("{}: {}", config.source, fmt::join(parts, " and "));
+}
+
 // A replay case (docs/validation.md): the log, read through the run's columns and input limits and cut to
 // the run's window, replayed by the one replay() of `simulate --replay`; the replayed trace is the truth.
 void prepare_replayed_truth(Truth& t) {
@@ -110,7 +133,7 @@ void prepare_replayed_truth(Truth& t) {
   request.integration_step_s = r.integration_step_s;
   request.accelerometer_rotation_terms = r.accelerometer_rotation_terms;
   const SimulationNames names{fmt::format("case '{}'", t.case_name), "replay.integration_step_s",
-                              "replay.output_step_s", file_key};
+                              "replay.output_step_s", file_key, t.patch_origin};
   ReplayedTruth replayed = replay(request, names);
   check_not_diverged(replayed.simulated, names);  // never skipped, as for a simulated case
   const ReplayOutcome outcome = replay_outcome(replayed);
@@ -141,7 +164,7 @@ void prepare_truth(Truth& t) {
     const SimulatedCase& s = *t.simulation;
     // The simulator may drive another vehicle than the one the estimators are told (model mismatch).
     const SimulationNames names{fmt::format("case '{}'", t.case_name), "simulate.integration_step_s",
-                                "simulate.output_step_s", ""};
+                                "simulate.output_step_s", "", t.patch_origin};
     SimulatedTruth simulated = simulate(s, t.vehicle_path, names);
     const sim::SimSummary& summary = simulated.result.summary;
     t.spun_out = summary.spun_out;
@@ -191,6 +214,7 @@ Truth truth_of(const SweepConfig& config, const Scenario& s) {
   t.file = config.cases[s.case_index].file;
   t.simulation = s.simulation;
   t.replay = s.replay;
+  t.patch_origin = vehicle_patch_origin(config, s.case_index, s.grid_point);
   t.vehicle_path = s.run.vehicle_path;
   t.run = s.run;
   return t;
@@ -383,29 +407,35 @@ SweepResults run_sweep(const SweepConfig& config, const SweepOptions& options) {
     record.case_index = p.case_index;
     record.grid_point = p.grid_point;
     record.seed_index = p.seed_index;
-    // The one pipeline of `sideslip run` (eval/run_pipeline.hpp); a spun-out truth is not scored.
+    // The one pipeline of `sideslip run` (eval/run_pipeline.hpp); a spun-out truth is not scored. An
+    // error of one run (an external estimator's answer, a refused result) names the run: the case and
+    // the seed index (and the grid point), which the estimator's own message cannot know.
     CalibrationResult calibration;
-    if (t.spun_out) {
-      calibration = measure(t.at_period, t.vehicle, s.run, p.seed_index, t.source).calibration;
-    } else {
-      EstimatorSet estimators(s.run, t.vehicle);
-      RunOutcome outcome = run_pipeline(t.at_period, t.vehicle, s.run, estimators, p.seed_index, t.source);
-      calibration = outcome.calibration;
-      // No scored step (settling time ≥ the maneuver): not scored rather than zeros (docs/hardening.md).
-      const bool scored = !outcome.result.metrics.empty() && outcome.result.metrics.front().counts.steps > 0;
-      // Every step invalid for every estimator (faults, or the speed below the minimum): errors of the
-      // held initial state, never scored as if they were estimates (as `sideslip run` refuses it).
-      const auto& ms = outcome.result.metrics;
-      if (scored &&
-          std::all_of(ms.begin(), ms.end(), [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
-        throw InputError(fmt::format(
-            "case '{}', seed index {}: no valid step to score: every scored step of every estimator was a "
-            "fault "
-            "({} of {}) or below the estimator's minimum speed ({} of {}, estimators.min_speed_mps)",
-            config.cases[p.case_index].name, p.seed_index, ms.front().counts.fault_steps,
-            ms.front().counts.steps, ms.front().counts.low_speed_steps, ms.front().counts.steps));
+    try {
+      if (t.spun_out) {
+        calibration = measure(t.at_period, t.vehicle, s.run, p.seed_index, t.source).calibration;
+      } else {
+        EstimatorSet estimators(s.run, t.vehicle);
+        RunOutcome outcome = run_pipeline(t.at_period, t.vehicle, s.run, estimators, p.seed_index, t.source);
+        calibration = outcome.calibration;
+        // No scored step (settling time ≥ the maneuver): not scored rather than zeros (docs/hardening.md).
+        const bool scored =
+            !outcome.result.metrics.empty() && outcome.result.metrics.front().counts.steps > 0;
+        // Every step invalid for every estimator (faults, or the speed below the minimum): errors of the
+        // held initial state, never scored as if they were estimates (as `sideslip run` refuses it).
+        const auto& ms = outcome.result.metrics;
+        if (scored && std::all_of(ms.begin(), ms.end(),
+                                  [](const Metrics& m) { return m.counts.every_step_invalid(); })) {
+          throw InputError(fmt::format(
+              "no valid step to score: every scored step of every estimator was a fault ({} of {}) or below "
+              "the estimator's minimum speed ({} of {}, estimators.min_speed_mps)",
+              ms.front().counts.fault_steps, ms.front().counts.steps, ms.front().counts.low_speed_steps,
+              ms.front().counts.steps));
+        }
+        if (scored) record.metrics = std::move(outcome.result.metrics);
       }
-      if (scored) record.metrics = std::move(outcome.result.metrics);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", run_name(config, p), e.what()));
     }
     if (calibration.applied)
       record.calibration = calibration_result_to_json(calibration, s.run.calibration.mode);

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "support/file_bytes.hpp"
-#include "support/under_sanitizer.hpp"
+#include "support/address_sanitizer.hpp"
 
 namespace sideslip {
 namespace {

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/address_sanitizer.hpp"
 #include "support/cli_runner.hpp"
-#include "support/under_sanitizer.hpp"
 
 namespace sideslip::testing {
 namespace {
@@ -19,8 +19,6 @@ namespace {
 constexpr int kRows = 360000;  // one hour at 100 Hz
 constexpr double kStep_s = 0.01;
 constexpr std::size_t kStepsAtT = 90000;  // rows span 3599.99 s: floor(3599.99 / 0.04) + 1
-
-using sideslip::testing::kUnderAsan;  // shadow memory and the quarantine make RSS meaningless
 
 // A consistent plane trajectory in CarSim units: speed 72 km/h with a slow speed wave, a sinusoidal
 // yaw rate (never below the gate for long) and the lateral velocity of a steady bicycle model, with

@@ -1,8 +1,9 @@
 #pragma once
-// Whether this test build runs under AddressSanitizer: g++ says __SANITIZE_ADDRESS__, clang (the
-// sanitizer suite's compiler) __has_feature(address_sanitizer). Tests of memory figures (shadow memory
-// and the quarantine make RSS meaningless) and long end-to-end runs the Release tree checks skip there.
+// Whether the tests (and so the executable under test, built in the same tree) run under AddressSanitizer:
+// its shadow memory makes RSS meaningless and an address-space limit (ulimit -v) unusable. g++ says
+// __SANITIZE_ADDRESS__, clang (the sanitizer suite's compiler) __has_feature(address_sanitizer).
 namespace sideslip::testing {
+
 #if defined(__SANITIZE_ADDRESS__)
 inline constexpr bool kUnderAsan = true;
 #elif defined(__has_feature)
@@ -14,4 +15,5 @@ inline constexpr bool kUnderAsan = false;
 #else
 inline constexpr bool kUnderAsan = false;
 #endif
+
 }  // namespace sideslip::testing
