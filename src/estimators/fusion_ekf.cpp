@@ -208,140 +208,159 @@ void FusionEkf::reset(const Measurement& first) {
 
 Estimate FusionEkf::step(const Measurement& m) {
   // 1. Invalid input: hold everything.
-  if (!detail::valid_sample(m)) {
-    return detail::held_after_fault(last_);
-  }
-  // 1b. The sensors' noise as measured (difference_noise_estimator.hpp). Each signal's white variance
-  // σ̂² against the one the model expects, σ_ref²: σr², σa², and for ay,m the linear-range tire-model
-  // variance σ0² (v_tire contains n_ay; the saturation part (σsat ρ²)² stands for the brush law's
-  // systematic error near the limit, slow on a real car, not in second differences; on the REVS
-  // calibration part σ0² as the reference gave 0.255 / 1.31°, R2,nom(ρ) averaged alike 0.395 / 3.18°).
-  // With q = σ̂²/σ_ref², the excess
-  //   (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
-  // is noise the settings do not know of, added to Q (and for ay to R2): all of it beyond q = κ,
-  // continuous, and only (q − 1)² σ_ref²/(κ − 1) where σ̂² scatters around σ_ref² on consistent data
-  // (about ±20 %; a plain max(0, σ̂² − σ_ref²) would inflate Q there).
-  if (fusion_.measured_input_noise) {
-    input_noise_(fusion::kYawRateNoise) =
-        nominal_input_noise_(fusion::kYawRateNoise) +
-        measured_excess(nominal_input_noise_(fusion::kYawRateNoise), yaw_rate_noise_.add(m.yaw_rate_rad_s));
-    input_noise_(fusion::kAxNoise) =
-        nominal_input_noise_(fusion::kAxNoise) +
-        measured_excess(nominal_input_noise_(fusion::kAxNoise), ax_noise_.add(m.ax_mps2));
-    ay_excess_noise_ = measured_excess(square(fusion_.tire_model_noise_mps2), ay_noise_.add(m.ay_mps2));
-    input_noise_(fusion::kAyNoise) = nominal_input_noise_(fusion::kAyNoise) + ay_excess_noise_;
-  }
-  Estimate out;
-  // 2. Low speed: slip angles and β = vy/vx are meaningless.
-  if (m.speed_mps < settings_.min_speed_mps) {
-    prior_state_(fusion::kVx) = std::max(m.speed_mps, 0.0);
-    posterior_state_ = prior_state_;
-    posterior_covariance_ = prior_covariance_;
-    out.vx_mps = prior_state_(fusion::kVx);
-    out.vy_mps = prior_state_(fusion::kVy);
-    out.beta_rad = 0.0;
-    out.gates.set(GateReason::kLowSpeed);
-    fill_states(out);
-    last_ = out;
-    return out;
-  }
-
+  if (!detail::valid_sample(m)) return detail::held_after_fault(last_);
+  measure_input_noise(m);                                                  // 1b
+  if (m.speed_mps < settings_.min_speed_mps) return hold_at_low_speed(m);  // 2
   State x = prior_state_;
   Covariance p = prior_covariance_;
-
-  // 3. Speed update: y1 = vx,t, H1 = [1 0 0 0], R1 = σv² (paper eqs 15-17, 22-24). A slow state the
-  // last tire update held is held here too (on a curve vx' = ax + r·vy makes vx tell vy, and through vy
-  // the excited slow states; an unexcited one would move only through the correlation the tire update's
-  // linearisation left). Holding every slow state here, a first design, gave 13× the best paper
-  // estimator's error on a circle; holding none, 4.6× on a step steer (the tuning half).
-  const double speed_innovation = m.speed_mps - x(fusion::kVx);
-  const State p_h_speed = p.col(fusion::kVx);  // P H1ᵀ with H1 = e_vx
-  const ScalarUpdate speed = scalar_update(x, p, p_h_speed, p_h_speed(fusion::kVx), speed_innovation,
-                                           fusion_.speed_noise_mps * fusion_.speed_noise_mps, learns_);
-
-  // 4. Tire-model pseudo-measurement: y2 = ay,m, h(x), H2 from fusion_model.hpp.
-  bool tire_valid = false;
-  bool diverged = false;
-  ScalarUpdate tire;
-  double tire_innovation = Estimate::kNaN;  // NaN: not formed (v̂x below the minimum speed)
-  // No tire update (v̂x below the minimum speed): with the gates the slow states hold.
-  learns_ = fusion_.excitation_gates ? kVelocitiesOnly : kAllStates;
-  if (x(fusion::kVx) >= settings_.min_speed_mps) {
-    const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
-    // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
-    const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
-    tire_innovation = m.ay_mps2 - lateral.ay_mps2;  // ν2
-    double variance = nominal_variance;
-    const State p_h_tire = p * lateral.jacobian.transpose();  // P H2ᵀ
-    const double h_p_h_tire = lateral.jacobian.dot(p_h_tire);
-    const double nominal_s = h_p_h_tire + nominal_variance;
-    if (fusion_.consistency_monitor && nominal_s > 0.0 && std::isfinite(nominal_s)) {
-      diverged = monitor_.add(tire_innovation * tire_innovation / nominal_s);
-    }
-    if (fusion_.adaptive_tire_noise) {
-      const double weight = std::min(1.0, settings_.period_s / fusion_.innovation_window_s);
-      if (nominal_s > 0.0 && std::isfinite(nominal_s)) {
-        innovation_ratio_ += weight * (tire_innovation * tire_innovation / nominal_s - innovation_ratio_);
-      }
-      variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
-    }
-    // k learns only where the tire force it scales is signal: ∂h/∂k is computed from the measured δ and
-    // r, so on a straight it is their noise alone, uncorrelated with ay,m, and regressing ay,m on it pulls
-    // k towards 0 (errors-in-variables attenuation, var(g)/(var(g) + var(n)); Söderström, "Errors-in-
-    // variables methods in system identification", Automatica 43(6), 2007). Below |∂h/∂k| = σ0, the
-    // linear-range model error, k's gain is 0 (a consider state for this update; the Joseph form holds
-    // for any gain). Seen on configs/mismatch.json: k̂ fell from 1 to 0.71 on the 5 s straight before
-    // the first steer of the µ = 1.0 slalom at 50 km/h (truth k = 1.18).
-    learns_ = fusion_.excitation_gates ? excited_states(lateral, m) : kAllStates;
-    if (!fusion_.excitation_gates &&
-        std::abs(lateral.jacobian(fusion::kCorneringScale)) < fusion_.tire_model_noise_mps2) {
-      learns_(fusion::kCorneringScale) = 0.0;
-    }
-    tire = scalar_update(x, p, p_h_tire, h_p_h_tire, tire_innovation, variance, learns_);
-    tire_valid = tire.valid;
-    // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).
-    // The tires delivered the measured acceleration, so their peak is at least that: µ ≥ |a_m|/g.
-    const double friction_floor =
-        std::clamp(utilised_friction(m), fusion_.min_friction, fusion_.max_friction);
-    x(fusion::kFriction) = std::clamp(x(fusion::kFriction), friction_floor, fusion_.max_friction);
-    x(fusion::kCorneringScale) =
-        std::clamp(x(fusion::kCorneringScale), fusion_.min_cornering_scale, fusion_.max_cornering_scale);
-  }
-
-  if (!x.allFinite() || !p.allFinite()) {
-    // Numerical breakdown (not expected): restart from the measurement rather than emit NaN.
-    reset(m);
-    out = last_;
-    out.gates.set(GateReason::kFault);
-    return out;
-  }
-  if (fusion_.consistency_monitor && (diverged || !covariance_healthy(p, max_variance_))) {
-    // The windowed NIS left its χ² bound or P is unhealthy: the filter has diverged. vy, the fast state
-    // that went wrong, restarts at the dynamic solution from this measurement; the slow parameters
-    // (b, s, µ, k, g_y) keep what they learned, their covariance back to the prior's so that they
-    // re-learn quickly; the window refills before the next test. (Restarting them at the prior too, the
-    // first design, gave 31 instead of 33 of 40 lowest in configs/beyond.json at the time. On the
-    // simulator's banked DLC told a wrong stiffness the restart brings the error back to that of a run told
-    // the right one: tests/fusion/consistency_recovery_test.cpp. Where no state can resolve the conflict it
-    // fires once per window and does not help: fusion_ekf_test.cpp.)
-    const double vx = x(fusion::kVx);
-    x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, vx);
-    p = initial_covariance_;
-    p(fusion::kVx, fusion::kVx) = fusion_.speed_noise_mps * fusion_.speed_noise_mps;
-    monitor_.clear();
-    innovation_ratio_ = 1.0;
-    tire_valid = false;  // the prediction below then carries no correlated-noise term of a discarded update
+  const FusedMeasurement speed = update_speed(x, p, m);  // 3
+  TireUpdate tire = update_tire(x, p, m);                // 4
+  if (!x.allFinite() || !p.allFinite()) return restart_after_breakdown(m);
+  Estimate out;
+  if (restart_if_diverged(x, p, m, tire)) {  // 4b
+    tire.fused.applied = false;  // the prediction then carries no correlated-noise term of a discarded update
     out.gates.set(GateReason::kReset);
   }
   posterior_state_ = x;
   posterior_covariance_ = p;
+  fill_record(out, x, p, speed, tire.fused);  // 5
+  predict(x, p, m, tire.fused);               // 6
+  last_ = out;
+  return out;
+}
 
-  // 5. The record.
-  fill_record(out, x, p, {speed_innovation, speed.innovation_variance, speed.valid, speed.valid},
-              {tire_innovation, tire.innovation_variance, tire.valid, tire_valid});
-  out.gain = {speed.gain(fusion::kVx), speed.gain(fusion::kVy)};
+// 1b. The sensors' noise as measured (difference_noise_estimator.hpp). Each signal's white variance
+// σ̂² against the one the model expects, σ_ref²: σr², σa², and for ay,m the linear-range tire-model
+// variance σ0² (v_tire contains n_ay; the saturation part (σsat ρ²)² stands for the brush law's
+// systematic error near the limit, slow on a real car, not in second differences; on the REVS
+// calibration part σ0² as the reference gave 0.255 / 1.31°, R2,nom(ρ) averaged alike 0.395 / 3.18°).
+// With q = σ̂²/σ_ref², the excess
+//   (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
+// is noise the settings do not know of, added to Q (and for ay to R2): all of it beyond q = κ,
+// continuous, and only (q − 1)² σ_ref²/(κ − 1) where σ̂² scatters around σ_ref² on consistent data
+// (about ±20 %; a plain max(0, σ̂² − σ_ref²) would inflate Q there).
+void FusionEkf::measure_input_noise(const Measurement& m) {
+  if (!fusion_.measured_input_noise) return;
+  input_noise_(fusion::kYawRateNoise) =
+      nominal_input_noise_(fusion::kYawRateNoise) +
+      measured_excess(nominal_input_noise_(fusion::kYawRateNoise), yaw_rate_noise_.add(m.yaw_rate_rad_s));
+  input_noise_(fusion::kAxNoise) =
+      nominal_input_noise_(fusion::kAxNoise) +
+      measured_excess(nominal_input_noise_(fusion::kAxNoise), ax_noise_.add(m.ax_mps2));
+  ay_excess_noise_ = measured_excess(square(fusion_.tire_model_noise_mps2), ay_noise_.add(m.ay_mps2));
+  input_noise_(fusion::kAyNoise) = nominal_input_noise_(fusion::kAyNoise) + ay_excess_noise_;
+}
 
-  // 6. Prediction to k+1 with the inputs of step k.
+// 2. Low speed: slip angles and β = vy/vx are meaningless.
+Estimate FusionEkf::hold_at_low_speed(const Measurement& m) {
+  prior_state_(fusion::kVx) = std::max(m.speed_mps, 0.0);
+  posterior_state_ = prior_state_;
+  posterior_covariance_ = prior_covariance_;
+  Estimate out;
+  out.vx_mps = prior_state_(fusion::kVx);
+  out.vy_mps = prior_state_(fusion::kVy);
+  out.beta_rad = 0.0;
+  out.gates.set(GateReason::kLowSpeed);
+  fill_states(out);
+  last_ = out;
+  return out;
+}
+
+// 3. Speed update: y1 = vx,t, H1 = [1 0 0 0], R1 = σv² (paper eqs 15-17, 22-24). A slow state the
+// last tire update held is held here too (on a curve vx' = ax + r·vy makes vx tell vy, and through vy
+// the excited slow states; an unexcited one would move only through the correlation the tire update's
+// linearisation left). Holding every slow state here, a first design, gave 13× the best paper
+// estimator's error on a circle; holding none, 4.6× on a step steer (the tuning half).
+FusionEkf::FusedMeasurement FusionEkf::update_speed(State& x, Covariance& p, const Measurement& m) const {
+  const double innovation = m.speed_mps - x(fusion::kVx);
+  const State p_h = p.col(fusion::kVx);  // P H1ᵀ with H1 = e_vx
+  const ScalarUpdate speed = scalar_update(x, p, p_h, p_h(fusion::kVx), innovation,
+                                           fusion_.speed_noise_mps * fusion_.speed_noise_mps, learns_);
+  return {innovation, speed.innovation_variance, speed.valid, speed.valid, speed.gain};
+}
+
+// 4. Tire-model pseudo-measurement: y2 = ay,m, h(x), H2 from fusion_model.hpp. Not formed (ν2 NaN)
+// where v̂x is below the minimum speed.
+FusionEkf::TireUpdate FusionEkf::update_tire(State& x, Covariance& p, const Measurement& m) {
+  TireUpdate out;
+  // No tire update (v̂x below the minimum speed): with the gates the slow states hold.
+  learns_ = fusion_.excitation_gates ? kVelocitiesOnly : kAllStates;
+  if (!(x(fusion::kVx) >= settings_.min_speed_mps)) return out;
+  const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
+  // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
+  const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
+  const double innovation = m.ay_mps2 - lateral.ay_mps2;  // ν2
+  double variance = nominal_variance;
+  const State p_h = p * lateral.jacobian.transpose();  // P H2ᵀ
+  const double h_p_h = lateral.jacobian.dot(p_h);
+  const double nominal_s = h_p_h + nominal_variance;
+  out.nominal_variance = nominal_s;
+  if (fusion_.adaptive_tire_noise) {
+    const double weight = std::min(1.0, settings_.period_s / fusion_.innovation_window_s);
+    if (nominal_s > 0.0 && std::isfinite(nominal_s)) {
+      innovation_ratio_ += weight * (innovation * innovation / nominal_s - innovation_ratio_);
+    }
+    variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
+  }
+  // k learns only where the tire force it scales is signal: ∂h/∂k is computed from the measured δ and
+  // r, so on a straight it is their noise alone, uncorrelated with ay,m, and regressing ay,m on it pulls
+  // k towards 0 (errors-in-variables attenuation, var(g)/(var(g) + var(n)); Söderström, "Errors-in-
+  // variables methods in system identification", Automatica 43(6), 2007). Below |∂h/∂k| = σ0, the
+  // linear-range model error, k's gain is 0 (a consider state for this update; the Joseph form holds
+  // for any gain). Seen on configs/mismatch.json: k̂ fell from 1 to 0.71 on the 5 s straight before
+  // the first steer of the µ = 1.0 slalom at 50 km/h (truth k = 1.18).
+  learns_ = fusion_.excitation_gates ? excited_states(lateral, m) : kAllStates;
+  if (!fusion_.excitation_gates &&
+      std::abs(lateral.jacobian(fusion::kCorneringScale)) < fusion_.tire_model_noise_mps2) {
+    learns_(fusion::kCorneringScale) = 0.0;
+  }
+  const ScalarUpdate tire = scalar_update(x, p, p_h, h_p_h, innovation, variance, learns_);
+  out.fused = {innovation, tire.innovation_variance, tire.valid, tire.valid, tire.gain};
+  // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).
+  // The tires delivered the measured acceleration, so their peak is at least that: µ ≥ |a_m|/g.
+  const double friction_floor = std::clamp(utilised_friction(m), fusion_.min_friction, fusion_.max_friction);
+  x(fusion::kFriction) = std::clamp(x(fusion::kFriction), friction_floor, fusion_.max_friction);
+  x(fusion::kCorneringScale) =
+      std::clamp(x(fusion::kCorneringScale), fusion_.min_cornering_scale, fusion_.max_cornering_scale);
+  return out;
+}
+
+// Numerical breakdown (not expected): restart from the measurement rather than emit NaN.
+Estimate FusionEkf::restart_after_breakdown(const Measurement& m) {
+  reset(m);
+  Estimate out = last_;
+  out.gates.set(GateReason::kFault);
+  return out;
+}
+
+// 4b. The consistency monitor: ε = ν2²/S2,nom into its window. When the windowed NIS left its χ² bound
+// or P is unhealthy the filter has diverged. vy, the fast state that went wrong, restarts at the dynamic
+// solution from this measurement; the slow parameters (b, s, µ, k, g_y) keep what they learned, their
+// covariance back to the prior's so that they re-learn quickly; the window refills before the next test.
+// (Restarting them at the prior too, the first design, gave 31 instead of 33 of 40 lowest in
+// configs/beyond.json at the time. On the simulator's banked DLC told a wrong stiffness the restart
+// brings the error back to that of a run told the right one: tests/fusion/consistency_recovery_test.cpp.
+// Where no state can resolve the conflict it fires once per window and does not help:
+// fusion_ekf_test.cpp.)
+bool FusionEkf::restart_if_diverged(State& x, Covariance& p, const Measurement& m, const TireUpdate& tire) {
+  if (!fusion_.consistency_monitor) return false;
+  const double nominal_s = tire.nominal_variance;
+  const double innovation = tire.fused.innovation;
+  const bool nis_exceeded =
+      nominal_s > 0.0 && std::isfinite(nominal_s) && monitor_.add(innovation * innovation / nominal_s);
+  if (!nis_exceeded && covariance_healthy(p, max_variance_)) return false;
+  const double vx = x(fusion::kVx);
+  x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, vx);
+  p = initial_covariance_;
+  p(fusion::kVx, fusion::kVx) = fusion_.speed_noise_mps * fusion_.speed_noise_mps;
+  monitor_.clear();
+  innovation_ratio_ = 1.0;
+  return true;
+}
+
+// 6. Prediction to k+1 with the inputs of step k.
+void FusionEkf::predict(const State& x, const Covariance& p, const Measurement& m,
+                        const FusedMeasurement& tire) {
   const Covariance f = model_.transition_jacobian(x, m, settings_.period_s);  // F
   const fusion::NoiseInput g = model_.noise_input(x, settings_.period_s);     // Γ1
   prior_state_ = model_.predict(x, m, settings_.period_s);
@@ -350,17 +369,17 @@ Estimate FusionEkf::step(const Measurement& m) {
   const Eigen::Matrix<double, kMoving, fusion::kInputNoiseSize> g_moving = g.topRows<kMoving>();
   prior_covariance_.topLeftCorner<kMoving, kMoving>() +=
       g_moving * input_noise_.asDiagonal() * g_moving.transpose();
-  if (tire_valid) {
+  if (tire.applied) {
     // n_ay is in both w_k and v_tire,k: C = E[Γ1 w v_tire] = Γ1(:, n_ay) σa². Conditioning x_{k+1} on
     // ν2 with that cross-covariance adds C S2⁻¹ ν2 to the mean and −(F K2 Cᵀ + C K2ᵀ Fᵀ + C S2⁻¹ Cᵀ) to M.
     // C is nonzero in the vx, vy rows only (those of Γ1), so the three terms touch those rows/columns.
     const Eigen::Matrix<double, kMoving, 1> c =
         g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise);
     const fusion::State fk = f * tire.gain;
-    prior_state_.head<kMoving>() += c * (tire_innovation / tire.innovation_variance);
+    prior_state_.head<kMoving>() += c * (tire.innovation / tire.variance);
     prior_covariance_.leftCols<kMoving>() -= fk * c.transpose();
     prior_covariance_.topRows<kMoving>() -= c * fk.transpose();
-    prior_covariance_.topLeftCorner<kMoving, kMoving>() -= c * c.transpose() / tire.innovation_variance;
+    prior_covariance_.topLeftCorner<kMoving, kMoving>() -= c * c.transpose() / tire.variance;
   }
   // The slow states' random walks, a held state's omitted: it holds, its variance neither shrinks
   // (no update) nor grows, so it does not learn at once whatever the next excitation brings.
@@ -376,9 +395,6 @@ Estimate FusionEkf::step(const Measurement& m) {
   walk(fusion::kCorneringScale, fusion_.cornering_scale_random_walk_sqrt_s);
   walk(fusion::kRoadGravity, fusion_.road_gravity_random_walk_mps2_sqrt_s);
   prior_covariance_ = 0.5 * (prior_covariance_ + prior_covariance_.transpose()).eval();
-
-  last_ = out;
-  return out;
 }
 
 std::span<const InternalState> fusion_internal_states() { return kFusionStates; }
@@ -408,6 +424,7 @@ void FusionEkf::fill_record(Estimate& out, const fusion::State& x, const fusion:
   };
   out.innovation(InnovationKind::kSpeed) = slot(speed);
   if (tire_formed) out.innovation(InnovationKind::kLateralAccel) = slot(tire);
+  out.gain = {speed.gain(fusion::kVx), speed.gain(fusion::kVy)};
   fill_states(out);
 }
 

@@ -110,17 +110,41 @@ class FusionEkf final : public Estimator {
 
  private:
   // One scalar update of the step as the record shows it: ν (NaN: not formed), S, S positive and finite,
-  // applied (not when S was bad, nor when a reset discarded it).
+  // applied (not when S was bad, nor when a reset discarded it), and its gain K (0 when not applied).
   struct FusedMeasurement {
-    double innovation;
-    double variance;
-    bool valid;
-    bool applied;
+    double innovation = Estimate::kNaN;
+    double variance = 0.0;
+    bool valid = false;
+    bool applied = false;
+    fusion::State gain = fusion::State::Zero();
   };
-  // Step 5: β̂, v̂, σβ (delta method on P's (vx, vy) block), the gates, the innovation slots, the states.
+  // The tire update and S2,nom = H2 P H2ᵀ + R2,nom, the consistency monitor's variance (NaN: not formed).
+  struct TireUpdate {
+    FusedMeasurement fused;
+    double nominal_variance = Estimate::kNaN;
+  };
+  // The steps of step(), numbered as in the header comment above.
+  // Step 1b: Q and ay's excess variance this step from the measured sensor noise.
+  void measure_input_noise(const Measurement& m);
+  // Step 2: the record below the minimum speed (β̂ = 0, v̄x = vx,t, the rest and M held).
+  Estimate hold_at_low_speed(const Measurement& m);
+  // Step 3: the speed update of x, P.
+  FusedMeasurement update_speed(fusion::State& x, fusion::Covariance& p, const Measurement& m) const;
+  // Step 4: the tire update of x, P (λ, the excitation gates' mask, the projections of µ̂ and k̂).
+  TireUpdate update_tire(fusion::State& x, fusion::Covariance& p, const Measurement& m);
+  // Between steps 4 and 4b: x or P not finite, the filter restarts (reset) and the record is a fault.
+  Estimate restart_after_breakdown(const Measurement& m);
+  // Step 4b: ε into the consistency monitor; true when it, or P's health, said diverged and x, P restarted.
+  bool restart_if_diverged(fusion::State& x, fusion::Covariance& p, const Measurement& m,
+                           const TireUpdate& tire);
+  // Step 5: β̂, v̂, σβ (delta method on P's (vx, vy) block), the gates, the innovation slots, the speed
+  // update's gain, the states.
   void fill_record(Estimate& out, const fusion::State& x, const fusion::Covariance& p,
                    const FusedMeasurement& speed, const FusedMeasurement& tire) const;
   void fill_states(Estimate& out) const;
+  // Step 6: x̄, M of the next step from x̂, P with this step's inputs.
+  void predict(const fusion::State& x, const fusion::Covariance& p, const Measurement& m,
+               const FusedMeasurement& tire);
   // 1 per state the tire update may move this step, 0 per held state (the excitation gates).
   fusion::State excited_states(const fusion::LateralPrediction& lateral, const Measurement& m) const;
   double measured_excess(double reference, double measured) const {
