@@ -238,7 +238,8 @@ void expect_consistent_nees(const FusionSettings& fs, bool truth_walks) {
   }
 }
 
-TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
+// The settings of the NEES tests: the filter's model is the truth's, µ and k known.
+FusionSettings consistency_test_settings() {
   FusionSettings fs;
   fs.adaptive_tire_noise = false;
   // The measured sensor noise is a departure from the model too: its estimate scatters around the
@@ -250,6 +251,11 @@ TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
   // overconfident (measured mean NEES 14-72 at these times), a limit of the EKF, not of the data.
   fs.initial_cornering_scale_std = 0.0;
   fs.cornering_scale_random_walk_sqrt_s = 0.0;
+  return fs;
+}
+
+TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
+  FusionSettings fs = consistency_test_settings();
   // The truth's b and s random-walk at every step; the gates hold s (no walk) at the slalom's zero
   // crossings, a model the truth does not follow (NEES 4.7 at 10 s with them).
   fs.excitation_gates = false;
@@ -260,13 +266,7 @@ TEST(FusionEkf, NeesIsInsideTheChiSquareIntervalOnConsistentData) {
 // of the filter actually run, so with slow states that are truly constant where they are held (here b
 // and s constant, no random walks in truth or filter) the gated filter is as consistent as the ungated.
 TEST(FusionEkf, ExcitationGatesKeepTheFilterConsistentOnConstantSlowStates) {
-  FusionSettings fs;
-  fs.adaptive_tire_noise = false;
-  fs.measured_input_noise = false;
-  fs.initial_friction_std = 0.0;
-  fs.friction_random_walk_sqrt_s = 0.0;
-  fs.initial_cornering_scale_std = 0.0;
-  fs.cornering_scale_random_walk_sqrt_s = 0.0;
+  FusionSettings fs = consistency_test_settings();
   fs.bias_random_walk_mps2_sqrt_s = 0.0;
   fs.scale_random_walk_sqrt_s = 0.0;
   ASSERT_TRUE(fs.excitation_gates);
