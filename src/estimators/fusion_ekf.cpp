@@ -118,9 +118,24 @@ double utilised_friction(const Measurement& m) {
 
 // Which slow states the tire update may move (fusion_settings.hpp, excitation gates): k and s where
 // the model's tire force and the measured ay are cornering, µ near the limit, b and g_y always (a
-// straight shows b: ay,m = b there).
+// straight shows b: ay,m = b there). Without the gates every state but k, which only where the tire force
+// it scales is signal: ∂h/∂k is computed from the measured δ and r, so on a straight it is their noise
+// alone, uncorrelated with ay,m, and regressing ay,m on it pulls k towards 0 (errors-in-variables
+// attenuation, var(g)/(var(g) + var(n)); Söderström, "Errors-in-variables methods in system
+// identification", Automatica 43(6), 2007); below |∂h/∂k| = σ0, the linear-range model error, k's gain is
+// 0. Seen on configs/mismatch.json: k̂ fell from 1 to 0.71 on the 5 s straight before the first steer of
+// the µ = 1.0 slalom at 50 km/h (truth k = 1.18).
+// What learns when nothing excites the slow states: with the gates vx and vy alone, without them all.
+State FusionEkf::unexcited_states() const { return fusion_.excitation_gates ? kVelocitiesOnly : kAllStates; }
+
 State FusionEkf::excited_states(const fusion::LateralPrediction& lateral, const Measurement& m) const {
   State learns = kAllStates;
+  if (!fusion_.excitation_gates) {
+    if (std::abs(lateral.jacobian(fusion::kCorneringScale)) < fusion_.tire_model_noise_mps2) {
+      learns(fusion::kCorneringScale) = 0.0;
+    }
+    return learns;
+  }
   const bool cornering = std::abs(lateral.jacobian(fusion::kCorneringScale)) >= fusion_.cornering_accel_mps2 &&
                          std::abs(m.ay_mps2) >= fusion_.cornering_accel_mps2;
   if (!cornering) {
@@ -196,7 +211,7 @@ void FusionEkf::reset(const Measurement& first) {
   max_variance_(fusion::kVy) = std::max(max_variance_(fusion::kVy), 100.0);
   monitor_.clear();
   innovation_ratio_ = 1.0;
-  learns_ = fusion_.excitation_gates ? kVelocitiesOnly : kAllStates;  // nothing has excited them yet
+  learns_ = unexcited_states();  // nothing has excited them yet
   yaw_rate_noise_.reset();
   ax_noise_.reset();
   ay_noise_.reset();
@@ -283,8 +298,7 @@ FusionEkf::FusedMeasurement FusionEkf::update_speed(State& x, Covariance& p, con
 // where v̂x is below the minimum speed.
 FusionEkf::TireUpdate FusionEkf::update_tire(State& x, Covariance& p, const Measurement& m) {
   TireUpdate out;
-  // No tire update (v̂x below the minimum speed): with the gates the slow states hold.
-  learns_ = fusion_.excitation_gates ? kVelocitiesOnly : kAllStates;
+  learns_ = unexcited_states();  // no tire update (v̂x below the minimum speed)
   if (!(x(fusion::kVx) >= settings_.min_speed_mps)) return out;
   const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
   // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
@@ -302,18 +316,7 @@ FusionEkf::TireUpdate FusionEkf::update_tire(State& x, Covariance& p, const Meas
     }
     variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
   }
-  // k learns only where the tire force it scales is signal: ∂h/∂k is computed from the measured δ and
-  // r, so on a straight it is their noise alone, uncorrelated with ay,m, and regressing ay,m on it pulls
-  // k towards 0 (errors-in-variables attenuation, var(g)/(var(g) + var(n)); Söderström, "Errors-in-
-  // variables methods in system identification", Automatica 43(6), 2007). Below |∂h/∂k| = σ0, the
-  // linear-range model error, k's gain is 0 (a consider state for this update; the Joseph form holds
-  // for any gain). Seen on configs/mismatch.json: k̂ fell from 1 to 0.71 on the 5 s straight before
-  // the first steer of the µ = 1.0 slalom at 50 km/h (truth k = 1.18).
-  learns_ = fusion_.excitation_gates ? excited_states(lateral, m) : kAllStates;
-  if (!fusion_.excitation_gates &&
-      std::abs(lateral.jacobian(fusion::kCorneringScale)) < fusion_.tire_model_noise_mps2) {
-    learns_(fusion::kCorneringScale) = 0.0;
-  }
+  learns_ = excited_states(lateral, m);  // a held state's gain is 0: the Joseph form holds for any gain
   const ScalarUpdate tire = scalar_update(x, p, p_h, h_p_h, innovation, variance, learns_);
   out.fused = {innovation, tire.innovation_variance, tire.valid, tire.valid, tire.gain};
   // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).

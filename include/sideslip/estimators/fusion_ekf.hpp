@@ -147,6 +147,7 @@ class FusionEkf final : public Estimator {
                const FusedMeasurement& tire);
   // 1 per state the tire update may move this step, 0 per held state (the excitation gates).
   fusion::State excited_states(const fusion::LateralPrediction& lateral, const Measurement& m) const;
+  fusion::State unexcited_states() const;  // the mask where no tire update is formed
   double measured_excess(double reference, double measured) const {
     return measured_excess_variance(reference, measured, fusion_.input_noise_threshold);
   }
