@@ -60,6 +60,12 @@ std::string truth_key(const SweepConfig& config, const Scenario& s) {
                         {"period_s", s.run.estimators.period_s},
                         {"window", time_window_to_json(s.run.window)},
                         {"input", run_config_to_json(s.run).at("input")}};
+  // A log's truth depends on how it is read: its column map and input limits.
+  const auto log_reading = [&] {
+    key["columns"] = column_map_to_json(s.run.columns);
+    key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples, s.run.input.accept_time_gaps,
+                    s.run.input.consistency == InputLimits::Consistency::kStrict};
+  };
   if (s.simulation) {
     const SimulatedCase& sim = *s.simulation;
     key["simulate"] = {sim.maneuver,
@@ -76,14 +82,10 @@ std::string truth_key(const SweepConfig& config, const Scenario& s) {
     const ReplayCase& r = *s.replay;
     // Every key of the block (its settings table), and the grid's patch.
     key["replay"] = {settings_to_json(replay_case_settings_table(), r), r.vehicle_simulation_patch};
-    key["columns"] = column_map_to_json(s.run.columns);  // the log is read through them
-    key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples, s.run.input.accept_time_gaps,
-                    s.run.input.consistency == InputLimits::Consistency::kStrict};
+    log_reading();
   } else {
     key["file"] = c.file;
-    key["columns"] = column_map_to_json(s.run.columns);
-    key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples, s.run.input.accept_time_gaps,
-                    s.run.input.consistency == InputLimits::Consistency::kStrict};
+    log_reading();
   }
   return key.dump();
 }
