@@ -35,7 +35,7 @@ foreach(dir ${SIDESLIP_TEST_DIRS})
   target_link_libraries(${area}_tests PRIVATE sideslip_core GTest::gtest GTest::gtest_main)
   target_include_directories(${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The test code itself at -O1 in Release (the library it tests stays -O3): a test folder's unity file
-  # compiles in a third of -O3's time (tests/hardening: 24 s against 73 s), and the time the suite
+  # compiles in about 60 % of -O3's time (tests/hardening: 21.5 s against 34.9 s at the same load), and the time the suite
   # spends is in the library, not in the test code. x86-64 without -march has no FMA, so -O1 and -O3
   # round alike.
   target_compile_options(${area}_tests PRIVATE $<$<CONFIG:Release>:-O1>)
