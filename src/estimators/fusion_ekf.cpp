@@ -98,13 +98,12 @@ Covariance propagate_covariance(const Covariance& f, const Covariance& p) {
 }
 
 // The internal states of the record, in the order of fill_states (the one list; the trace names them).
-constexpr std::array<InternalState, 7> kFusionStates = {{
+constexpr std::array<InternalState, 6> kFusionStates = {{
     {"cornering_scale", "k̂, the cornering-stiffness scale (1)"},
     {"friction", "µ̂, the peak friction (1)"},
     {"ay_bias_mps2", "b̂, the lateral accelerometer's bias (m/s²)"},
     {"ay_scale", "ŝ, the lateral accelerometer's scale error (1)"},
     {"road_gravity_mps2", "g_y, the road's lateral gravity component (m/s²)"},
-    {"innovation_ratio", "λ, the averaged normalised tire innovation"},
     {"monitor_nis_sum", "Σε, the consistency monitor's windowed NIS sum"},
 }};
 static_assert(kFusionStates.size() <= kMaxInternalStates);
@@ -210,7 +209,6 @@ void FusionEkf::reset(const Measurement& first) {
   max_variance_(fusion::kVx) = std::max(max_variance_(fusion::kVx), 100.0);
   max_variance_(fusion::kVy) = std::max(max_variance_(fusion::kVy), 100.0);
   monitor_.clear();
-  innovation_ratio_ = 1.0;
   learns_ = unexcited_states();  // nothing has excited them yet
   yaw_rate_noise_.reset();
   ax_noise_.reset();
@@ -229,17 +227,17 @@ Estimate FusionEkf::step(const Measurement& m) {
   State x = prior_state_;
   Covariance p = prior_covariance_;
   const FusedMeasurement speed = update_speed(x, p, m);  // 3
-  TireUpdate tire = update_tire(x, p, m);                // 4
+  FusedMeasurement tire = update_tire(x, p, m);          // 4
   if (!x.allFinite() || !p.allFinite()) return restart_after_breakdown(m);
   Estimate out;
   if (restart_if_diverged(x, p, m, tire)) {  // 4b
-    tire.fused.applied = false;  // the prediction then carries no correlated-noise term of a discarded update
+    tire.applied = false;  // the prediction then carries no correlated-noise term of a discarded update
     out.gates.set(GateReason::kReset);
   }
   posterior_state_ = x;
   posterior_covariance_ = p;
-  fill_record(out, x, p, speed, tire.fused);  // 5
-  predict(x, p, m, tire.fused);               // 6
+  fill_record(out, x, p, speed, tire);  // 5
+  predict(x, p, m, tire);               // 6
   last_ = out;
   return out;
 }
@@ -248,7 +246,7 @@ Estimate FusionEkf::step(const Measurement& m) {
 // σ̂² against the one the model expects, σ_ref²: σr², σa², and for ay,m the linear-range tire-model
 // variance σ0² (v_tire contains n_ay; the saturation part (σsat ρ²)² stands for the brush law's
 // systematic error near the limit, slow on a real car, not in second differences; on the REVS
-// calibration part σ0² as the reference gave 0.255 / 1.31°, R2,nom(ρ) averaged alike 0.395 / 3.18°).
+// calibration part σ0² as the reference gave 0.255 / 1.31°, σ0² + (σsat ρ²)² averaged alike 0.395 / 3.18°).
 // With q = σ̂²/σ_ref², the excess
 //   (σ̂² − σ_ref²) · clamp((q − 1)/(κ − 1), 0, 1)
 // is noise the settings do not know of, added to Q (and for ay to R2): all of it beyond q = κ,
@@ -296,36 +294,25 @@ FusionEkf::FusedMeasurement FusionEkf::update_speed(State& x, Covariance& p, con
 
 // 4. Tire-model pseudo-measurement: y2 = ay,m, h(x), H2 from fusion_model.hpp. Not formed (ν2 NaN)
 // where v̂x is below the minimum speed.
-FusionEkf::TireUpdate FusionEkf::update_tire(State& x, Covariance& p, const Measurement& m) {
-  TireUpdate out;
+FusionEkf::FusedMeasurement FusionEkf::update_tire(State& x, Covariance& p, const Measurement& m) {
   learns_ = unexcited_states();  // no tire update (v̂x below the minimum speed)
-  if (!(x(fusion::kVx) >= settings_.min_speed_mps)) return out;
+  if (!(x(fusion::kVx) >= settings_.min_speed_mps)) return {};
   const fusion::LateralPrediction lateral = model_.lateral_accel(x, m);
-  // R2,nom, plus the accelerometer's measured excess noise (n_ay is part of v_tire; step 1b).
-  const double nominal_variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
+  // R2, the tire model's variance plus the accelerometer's measured excess noise (n_ay is part of
+  // v_tire; step 1b).
+  const double variance = tire_model_variance_mps2(fusion_, lateral.utilisation) + ay_excess_noise_;
   const double innovation = m.ay_mps2 - lateral.ay_mps2;  // ν2
-  double variance = nominal_variance;
   const State p_h = p * lateral.jacobian.transpose();  // P H2ᵀ
   const double h_p_h = lateral.jacobian.dot(p_h);
-  const double nominal_s = h_p_h + nominal_variance;
-  out.nominal_variance = nominal_s;
-  if (fusion_.adaptive_tire_noise) {
-    const double weight = std::min(1.0, settings_.period_s / fusion_.innovation_window_s);
-    if (nominal_s > 0.0 && std::isfinite(nominal_s)) {
-      innovation_ratio_ += weight * (innovation * innovation / nominal_s - innovation_ratio_);
-    }
-    variance *= std::max(1.0, innovation_ratio_ / fusion_.innovation_threshold);
-  }
   learns_ = excited_states(lateral, m);  // a held state's gain is 0: the Joseph form holds for any gain
   const ScalarUpdate tire = scalar_update(x, p, p_h, h_p_h, innovation, variance, learns_);
-  out.fused = {innovation, tire.innovation_variance, tire.valid, tire.valid, tire.gain};
   // Projection of µ onto its physical range (the constrained estimate; Simon 2006, §7.5).
   // The tires delivered the measured acceleration, so their peak is at least that: µ ≥ |a_m|/g.
   const double friction_floor = std::clamp(utilised_friction(m), fusion_.min_friction, fusion_.max_friction);
   x(fusion::kFriction) = std::clamp(x(fusion::kFriction), friction_floor, fusion_.max_friction);
   x(fusion::kCorneringScale) =
       std::clamp(x(fusion::kCorneringScale), fusion_.min_cornering_scale, fusion_.max_cornering_scale);
-  return out;
+  return {innovation, tire.innovation_variance, tire.valid, tire.valid, tire.gain};
 }
 
 // Numerical breakdown (not expected): restart from the measurement rather than emit NaN.
@@ -336,7 +323,7 @@ Estimate FusionEkf::restart_after_breakdown(const Measurement& m) {
   return out;
 }
 
-// 4b. The consistency monitor: ε = ν2²/S2,nom into its window. When the windowed NIS left its χ² bound
+// 4b. The consistency monitor: ε = ν2²/S2 into its window. When the windowed NIS left its χ² bound
 // or P is unhealthy the filter has diverged. vy, the fast state that went wrong, restarts at the dynamic
 // solution from this measurement; the slow parameters (b, s, µ, k, g_y) keep what they learned, their
 // covariance back to the prior's so that they re-learn quickly; the window refills before the next test.
@@ -345,19 +332,17 @@ Estimate FusionEkf::restart_after_breakdown(const Measurement& m) {
 // brings the error back to that of a run told the right one: tests/fusion/consistency_recovery_test.cpp.
 // Where no state can resolve the conflict it fires once per window and does not help:
 // fusion_ekf_test.cpp.)
-bool FusionEkf::restart_if_diverged(State& x, Covariance& p, const Measurement& m, const TireUpdate& tire) {
+bool FusionEkf::restart_if_diverged(State& x, Covariance& p, const Measurement& m,
+                                    const FusedMeasurement& tire) {
   if (!fusion_.consistency_monitor) return false;
-  const double nominal_s = tire.nominal_variance;
-  const double innovation = tire.fused.innovation;
-  const bool nis_exceeded =
-      nominal_s > 0.0 && std::isfinite(nominal_s) && monitor_.add(innovation * innovation / nominal_s);
+  const bool nis_exceeded = tire.variance > 0.0 && std::isfinite(tire.variance) &&
+                            monitor_.add(tire.innovation * tire.innovation / tire.variance);
   if (!nis_exceeded && covariance_healthy(p, max_variance_)) return false;
   const double vx = x(fusion::kVx);
   x(fusion::kVy) = model_.linear_lateral_velocity_mps(m, vx);
   p = initial_covariance_;
   p(fusion::kVx, fusion::kVx) = fusion_.speed_noise_mps * fusion_.speed_noise_mps;
   monitor_.clear();
-  innovation_ratio_ = 1.0;
   return true;
 }
 
@@ -405,7 +390,7 @@ std::span<const InternalState> fusion_internal_states() { return kFusionStates; 
 void FusionEkf::fill_states(Estimate& out) const {
   const fusion::State& x = posterior_state_;
   out.states = {x(fusion::kCorneringScale), x(fusion::kFriction), x(fusion::kAyBias),   x(fusion::kAyScale),
-                x(fusion::kRoadGravity),    innovation_ratio_,    monitor_.window_sum()};
+                x(fusion::kRoadGravity),    monitor_.window_sum()};
 }
 
 void FusionEkf::fill_record(Estimate& out, const fusion::State& x, const fusion::Covariance& p,

@@ -35,8 +35,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
       "fusion": {"yaw_rate_noise_deg_s": 0.3, "accel_noise_mps2": 0.07, "speed_noise_mps": 0.2,
                  "tire_model_noise_mps2": 0.4, "saturation_noise_mps2": 1.5, "initial_friction": 0.5,
                  "initial_friction_std": 0.2, "friction_random_walk_sqrt_s": 0.04, "min_friction": 0.2,
-                 "max_friction": 1.4, "adaptive_tire_noise": true, "innovation_window_s": 0.5,
-                 "innovation_threshold": 3, "initial_bias_std_mps2": 0.4, "bias_random_walk_mps2_sqrt_s": 0.015,
+                 "max_friction": 1.4, "initial_bias_std_mps2": 0.4, "bias_random_walk_mps2_sqrt_s": 0.015,
                  "initial_scale_std": 0.03, "scale_random_walk_sqrt_s": 0.001, "initial_vx_std_mps": 0.2,
                  "initial_vy_std_mps": 0.3, "initial_road_gravity_std_mps2": 0.1,
                  "road_gravity_random_walk_mps2_sqrt_s": 0.02, "initial_cornering_scale_std": 0.25,
@@ -57,7 +56,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
   EXPECT_EQ(c.sensors.accelerometer_source, AccelerometerSource::kSprungMass);
   EXPECT_NEAR(c.estimators.fusion.yaw_rate_noise_rad_s, units::deg_to_rad(0.3), 1e-18);
   EXPECT_EQ(c.estimators.fusion.max_friction, 1.4);
-  EXPECT_TRUE(c.estimators.fusion.adaptive_tire_noise);
+  EXPECT_FALSE(c.estimators.fusion.consistency_monitor);
   EXPECT_FALSE(c.estimators.fusion.excitation_gates);
   EXPECT_EQ(c.estimators.fusion.cornering_accel_mps2, 0.6);
   EXPECT_EQ(c.estimators.fusion.friction_utilisation, 0.45);
@@ -103,6 +102,11 @@ TEST(BeyondKeys, BadValuesNameTheKeyPath) {
       run_config_error_of(R"({"estimators": {"ukf": {"kappa": 1}}})"),
       "cfg.json: key 'estimators.ukf': the ukf estimator was removed in 0.2.0 (it equalled ekf): delete "
       "this block");
+  // So is fusion's λ (innovation-based inflation of R2): each of its three keys names the removal.
+  for (const std::string key : {"adaptive_tire_noise", "innovation_window_s", "innovation_threshold"})
+    EXPECT_EQ(run_config_error_of(R"({"estimators": {"fusion": {")" + key + R"(": 1}}})"),
+              "cfg.json: key 'estimators.fusion." + key +
+                  "': removed in 0.2.0 (the innovation-based inflation of R2 did not pay its way): delete it");
   EXPECT_EQ(run_config_error_of(R"({"sensors": {"ay_latency_s": -0.04}})"),
             "cfg.json: key 'sensors.ay_latency_s': must be >= 0 (got -0.04)");
   EXPECT_EQ(run_config_error_of(R"({"sensors": {"accelerometer_source": "imu"}})"),

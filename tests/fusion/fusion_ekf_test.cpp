@@ -37,7 +37,6 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;
   fs.excitation_gates = false;  // the equations without the gates' masks (ExcitationGates* below)
-  fs.adaptive_tire_noise = true;  // and with λ's inflation of R2 (off by default)
   const EstimatorSettings es = base_settings();
   FusionEkf ekf(v, es, fs);
   ekf.reset(test::first_measurement(20.0));
@@ -50,7 +49,6 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
       std::pow(fs.initial_bias_std_mps2, 2), std::pow(fs.initial_scale_std, 2),
       std::pow(fs.initial_friction_std, 2), std::pow(fs.initial_cornering_scale_std, 2),
       std::pow(fs.initial_road_gravity_std_mps2, 2);
-  double lambda = 1.0;
   const double t = es.period_s;
 
   Measurement m;
@@ -74,12 +72,10 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
     EXPECT_NEAR(e.gain[1], k1(kVy), 1e-12);
     // Tire update.
     const fusion::LateralPrediction lp = model.lateral_accel(x, m);
-    const double r_nom = fs.tire_model_noise_mps2 * fs.tire_model_noise_mps2 +
-                         std::pow(fs.saturation_noise_mps2 * lp.utilisation * lp.utilisation, 2);
+    const double r2 = fs.tire_model_noise_mps2 * fs.tire_model_noise_mps2 +
+                      std::pow(fs.saturation_noise_mps2 * lp.utilisation * lp.utilisation, 2);
     const double nu2 = m.ay_mps2 - lp.ay_mps2;
     const double hph = (lp.jacobian * p * lp.jacobian.transpose())(0, 0);
-    lambda += t / fs.innovation_window_s * (nu2 * nu2 / (hph + r_nom) - lambda);
-    const double r2 = r_nom * std::max(1.0, lambda / fs.innovation_threshold);
     const double s2 = hph + r2;
     const fusion::State k2 = p * lp.jacobian.transpose() / s2;
     x += k2 * nu2;
@@ -97,7 +93,6 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
         EXPECT_NEAR(ekf.covariance()(i, j), p(i, j), 1e-12) << i << "," << j;
     }
     EXPECT_NEAR(e.beta_rad, std::atan(x(kVy) / x(kVx)), 1e-15);
-    EXPECT_NEAR(ekf.innovation_ratio(), lambda, 1e-12);
     // Prediction: x̄ = f(x̂), M = F P Fᵀ + Γ1 Q Γ1ᵀ + random walks, written out.
     const double r = m.yaw_rate_rad_s;
     fusion::State xn = x;
@@ -241,7 +236,6 @@ void expect_consistent_nees(const FusionSettings& fs, bool truth_walks) {
 // The settings of the NEES tests: the filter's model is the truth's, µ and k known.
 FusionSettings consistency_test_settings() {
   FusionSettings fs;
-  fs.adaptive_tire_noise = false;
   // The measured sensor noise is a departure from the model too: its estimate scatters around the
   // expected white variance and inflates Q a little (NEES 3.50-3.81 with it); tested on its own below.
   fs.measured_input_noise = false;
@@ -321,7 +315,6 @@ TEST(FusionEkf, ExcitationGatesHoldUnexcitedStatesExactlyOnAStraight) {
 TEST(FusionEkf, MeasuredSensorNoiseKeepsTheFilterConsistentOnNoisierSensors) {
   const VehicleParams v = test::big_suv();
   FusionSettings filter;
-  filter.adaptive_tire_noise = false;
   filter.consistency_monitor = false;  // its resets would hide the inconsistency being measured
   filter.initial_friction_std = 0.0;
   filter.friction_random_walk_sqrt_s = 0.0;

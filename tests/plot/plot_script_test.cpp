@@ -153,7 +153,7 @@ TEST_F(PlotScript, StatesDrawAnEstimatorsInnovationsAndStatesBesideBeta) {
   // One panel per column fusion declares: σβ's band, both innovations, every internal state.
   for (const std::string text :
        {"1.96 σβ", "ν speed", "ν lateral accel", "cornering scale", "friction", "ay bias mps2", "ay scale",
-        "road gravity mps2", "innovation ratio", "monitor nis sum"})
+        "road gravity mps2", "monitor nis sum"})
     EXPECT_NE(svg.find(text), std::string::npos) << "no '" << text << "' in the states figure";
   // F&W has no covariance and no states: β and its speed innovation only, without bands.
   const Result fw = plot("--states fw --format svg --out '" + dir_.string() + "' '" + trace.string() + "'");

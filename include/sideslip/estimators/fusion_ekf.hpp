@@ -7,9 +7,10 @@
 // implementation, and experimental validation", IEEE Control Systems Magazine 29(5), 2009; the
 // weighting of the model by driving condition (trust the tire model in the linear range, the kinematics
 // near the limit) as in Piyabongkarn, Rajamani, Grogg & Lew, IEEE TCST 17(1), 2009. Here both are
-// one EKF: the weighting is the pseudo-measurement variance, growing with tire utilisation and with the
-// averaged normalised innovation (covariance matching: R. K. Mehra, "Approaches to adaptive filtering",
-// IEEE TAC 17(5), 1972).
+// one EKF: the weighting is the pseudo-measurement variance, growing with tire utilisation. (An
+// inflation of it by the averaged normalised innovation, covariance matching after R. K. Mehra, IEEE TAC
+// 17(5), 1972, was removed in round 5: it did not pay its way on the evaluation half,
+// tests/golden/generalization_ablation.md of round 4.)
 //
 // Models: fusion_model.hpp (state x = [vx, vy, b, s, µ, k, g_y], process f, pseudo-measurement h).
 // Measurements: y1 = vx,t = vx + v (R1 = σv²), y2 = ay,m = h(x) + v_tire (R2 below).
@@ -21,8 +22,7 @@
 //   2. vx,t < min_speed_mps: β̂ = 0, v̄x = vx,t, the rest and M held (gated, low_speed).
 //   3. Speed update, scalar: S1 = H1 M H1ᵀ + R1, K1 = M H1ᵀ / S1, x += K1 ν1, Joseph-form P; the slow
 //      states the last tire update held keep a zero gain (below).
-//   4. Tire update, scalar: ρ = max axle utilisation at x; R2,nom = σ0² + (σsat ρ²)² + e_ay;
-//      S2,nom = H2 P H2ᵀ + R2,nom; λ ← (1 − T/τ) λ + (T/τ) ν2² / S2,nom;  R2 = R2,nom · max(1, λ/λ_th);
+//   4. Tire update, scalar: ρ = max axle utilisation at x; R2 = σ0² + (σsat ρ²)² + e_ay;
 //      S2 = H2 P H2ᵀ + R2 (checked positive and finite, else gated), K2 = P H2ᵀ / S2, Joseph-form P;
 //      Excitation gates: the gain of each slow state its excitation does not reach is 0 (a consider
 //      state, Schmidt's filter; Simon 2006, §7.6; the Joseph form holds for any gain), and a held state
@@ -33,7 +33,7 @@
 //      (the friction a tire uses bounds its peak from below; Rajamani, "Vehicle Dynamics and Control",
 //      2nd ed., Springer 2012, §14 friction estimation). Without it µ̂ could fall until the model saturates
 //      at small slip, lose every information on vy (∂h/∂vy = 0) and let vy drift (seen on the REVS laps).
-//   4b. Consistency monitor (consistency_monitor.hpp): ε = ν2²/S2,nom into a window of N steps; when
+//   4b. Consistency monitor (consistency_monitor.hpp): ε = ν2²/S2 into a window of N steps; when
 //      Σε > χ²_p(N) or P is not healthy (finite, symmetric, bounded, 2×2 minors ≥ 0) the filter has
 //      diverged: v̂y restarts at the dynamic solution (fusion_model.hpp), the slow states keep their
 //      values, P = P0, the record says `reset` (counted as reset_steps).
@@ -60,12 +60,12 @@
 //      of b, s, k); random walk bias_random_walk_mps2_sqrt_s. No bound; prior σ initial_bias_std_mps2.
 //   g_y road's lateral gravity: off by default (prior σ and walk 0): on a straight it is b's twin
 //      (ay,m − b against g_y in vy' only), and nothing shipped tells them apart.
-//   Measured sensor noise (step 1b), λ (step 4): always on; they follow the signals, not an excitation.
+//   Measured sensor noise (step 1b): always on; it follows the signals, not an excitation.
 //   The drift the gates prevent (configs/generalization/invariants.json): over 20 s of straight road k̂
 //   moved 0.07-0.47 without them; with them k̂, ŝ, µ̂ move < 1e-3 and b̂ < 0.05 m/s².
 // Record: the speed and the tire (lateral_accel_mps2, S2 with the adapted R2) innovations, the speed
 // update's gain column (vx, vy), P's (vx, vy) block, σβ from it by the delta method (signals.hpp), and
-// the internal states k̂, µ̂, b̂, ŝ, g_y, λ, Σε (fusion_internal_states).
+// the internal states k̂, µ̂, b̂, ŝ, g_y, Σε (fusion_internal_states).
 #include <string_view>
 
 #include "sideslip/estimators/consistency_monitor.hpp"
@@ -78,7 +78,7 @@
 
 namespace sideslip {
 
-// R2,nom(ρ) = σ0² + (σsat ρ²)², the tire-model variance at utilisation ρ (m/s²)².
+// σ0² + (σsat ρ²)², the tire-model variance at utilisation ρ (m/s²)².
 double tire_model_variance_mps2(const FusionSettings& settings, double utilisation);
 // N = round(consistency_window_s / T), kept in [10, ConsistencyMonitor::kMaxWindowSteps].
 std::size_t monitor_window_steps(const FusionSettings& settings, double period_s);
@@ -88,7 +88,7 @@ double measured_excess_variance(double reference, double measured, double thresh
 // T / input_noise_window_s, at most 1: the weight of one sample in the measured sensor noise.
 double noise_weight(const FusionSettings& settings, double period_s);
 
-// The internal states of fusion's records (Estimate::states): k̂, µ̂, b̂, ŝ, g_y, λ and the monitor's sum.
+// The internal states of fusion's records (Estimate::states): k̂, µ̂, b̂, ŝ, g_y and the monitor's sum.
 std::span<const InternalState> fusion_internal_states();
 
 class FusionEkf final : public Estimator {
@@ -103,10 +103,9 @@ class FusionEkf final : public Estimator {
     return {.innovations = {true, true, false}, .states = fusion_internal_states()};
   }
 
-  // The full filter state after the last step (diagnostics and tests): x̂_k, P_k, λ.
+  // The full filter state after the last step (diagnostics and tests): x̂_k, P_k.
   const fusion::State& state() const { return posterior_state_; }
   const fusion::Covariance& covariance() const { return posterior_covariance_; }
-  double innovation_ratio() const { return innovation_ratio_; }
 
  private:
   // One scalar update of the step as the record shows it: ν (NaN: not formed), S, S positive and finite,
@@ -118,11 +117,6 @@ class FusionEkf final : public Estimator {
     bool applied = false;
     fusion::State gain = fusion::State::Zero();
   };
-  // The tire update and S2,nom = H2 P H2ᵀ + R2,nom, the consistency monitor's variance (NaN: not formed).
-  struct TireUpdate {
-    FusedMeasurement fused;
-    double nominal_variance = Estimate::kNaN;
-  };
   // The steps of step(), numbered as in the header comment above.
   // Step 1b: Q and ay's excess variance this step from the measured sensor noise.
   void measure_input_noise(const Measurement& m);
@@ -130,13 +124,13 @@ class FusionEkf final : public Estimator {
   Estimate hold_at_low_speed(const Measurement& m);
   // Step 3: the speed update of x, P.
   FusedMeasurement update_speed(fusion::State& x, fusion::Covariance& p, const Measurement& m) const;
-  // Step 4: the tire update of x, P (λ, the excitation gates' mask, the projections of µ̂ and k̂).
-  TireUpdate update_tire(fusion::State& x, fusion::Covariance& p, const Measurement& m);
+  // Step 4: the tire update of x, P (the excitation gates' mask, the projections of µ̂ and k̂).
+  FusedMeasurement update_tire(fusion::State& x, fusion::Covariance& p, const Measurement& m);
   // Between steps 4 and 4b: x or P not finite, the filter restarts (reset) and the record is a fault.
   Estimate restart_after_breakdown(const Measurement& m);
   // Step 4b: ε into the consistency monitor; true when it, or P's health, said diverged and x, P restarted.
   bool restart_if_diverged(fusion::State& x, fusion::Covariance& p, const Measurement& m,
-                           const TireUpdate& tire);
+                           const FusedMeasurement& tire);
   // Step 5: β̂, v̂, σβ (delta method on P's (vx, vy) block), the gates, the innovation slots, the speed
   // update's gain, the states.
   void fill_record(Estimate& out, const fusion::State& x, const fusion::Covariance& p,
@@ -162,7 +156,6 @@ class FusionEkf final : public Estimator {
   fusion::Covariance prior_covariance_ = fusion::Covariance::Zero();      // M_k
   fusion::State posterior_state_ = fusion::State::Zero();                 // x̂_k
   fusion::Covariance posterior_covariance_ = fusion::Covariance::Zero();  // P_k
-  double innovation_ratio_ = 1.0;                                         // λ
   ConsistencyMonitor monitor_;
   DifferenceNoiseEstimator yaw_rate_noise_;                             // σ̂r² of r_m
   DifferenceNoiseEstimator ax_noise_;                                   // σ̂ax² of ax,m

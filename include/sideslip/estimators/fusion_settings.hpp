@@ -38,16 +38,6 @@ struct FusionSettings {
   // µ̂ is the brush law's effective peak, not the road's µ: on the simulator's Magic-Formula tires at
   // µ = 0.85 it settles at 1.3-1.6, at µ = 0.35 near 0.45-0.65.
   double max_friction = 1.6;
-  // Innovation-based inflation of the tire-model variance (covariance matching, Mehra 1972): λ is the
-  // exponentially averaged normalised innovation squared ν²/S over `innovation_window_s`; R is scaled by
-  // max(1, λ / threshold). Meant to make the filter fall back to kinematics where the tire model is
-  // wrong (low µ). Off by default since the excitation gates: switching it on changes nothing on the
-  // generalization suite's tuning half (22 / 25 of 28 either way, geometric-mean ratio 0.860 against
-  // 0.859) nor on the REVS calibration part (0.268 / 1.410° against 0.267 / 1.409°); it does not pay its
-  // way (tests/golden/generalization_ablation.md).
-  bool adaptive_tire_noise = false;
-  double innovation_window_s = 0.3;   // τ of the average (tuned)
-  double innovation_threshold = 2.0;  // λ above which R is inflated (tuned; E[ν²/S] = 1)
 
   // Cornering-stiffness scale k (C_eff = k C of the vehicle file): prior N(1, σk0²), constant per run by
   // default, kept in [min, max]. σk0 = 0.15 chosen over 0.3 on configs/mismatch.json and beyond.json
