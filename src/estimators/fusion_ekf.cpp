@@ -142,6 +142,7 @@ State FusionEkf::excited_states(const fusion::LateralPrediction& lateral, const 
     learns(fusion::kAyScale) = 0.0;
   }
   if (lateral.utilisation < fusion_.friction_utilisation) learns(fusion::kFriction) = 0.0;
+  if (lateral.utilisation >= fusion_.scale_utilisation) learns(fusion::kAyScale) = 0.0;
   return learns;
 }
 

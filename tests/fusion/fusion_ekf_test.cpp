@@ -553,6 +553,52 @@ TEST(FusionEkf, ZeroYawRateForSixtySecondsKeepsVyAndFindsTheOffset) {
 // Low µ (0.35) near the limit while the filter starts from the nominal µ0 = 0.85: the friction state
 // learns the road (µ̂ within 0.05 of 0.35 over the last 4 s) and the mean |β error| is less than half
 // that of the same filter with µ frozen at 0.85.
+// s holds where the tire utilisation ρ ≥ scale_utilisation (fusion_settings.hpp: towards the limit ∂h/∂k
+// vanishes and ∂h/∂s = F/m does not, so the tire law's error there would be learned as s). A held state
+// is exact (no gain in either update, no random walk): with the threshold at 0 ŝ and its variance never
+// move on a low-µ slalom to the limit; at the default ŝ learns in the linear range and holds at the
+// peaks (model ρ ≥ 0.95 at the posterior).
+TEST(FusionEkf, AyScaleHoldsExactlyNearTheLimit) {
+  const VehicleParams v = test::big_suv();
+  FusionSettings fs;
+  test::GeneratorOptions o;
+  o.duration_s = 12.0;
+  o.vx0_mps = 15.0;
+  o.truth_friction = 0.35;
+  o.random_walks = false;
+  o.tire_model_error = false;
+  const auto data = test::generate(v, fs, slalom(0.3, 5.0), o);
+  struct Counts {
+    int moved = 0;            // steps at which ŝ or its variance changed
+    int held_at_limit = 0;    // steps at which both held while the model's ρ ≥ 0.95
+  };
+  auto count = [&](double scale_utilisation) {
+    FusionSettings f = fs;
+    f.scale_utilisation = scale_utilisation;
+    FusionEkf ekf(v, base_settings(), f);
+    ekf.reset(test::first_measurement(15.0));
+    const fusion::FusionModel model(v);
+    Counts c;
+    for (const auto& s : data) {
+      const double before = ekf.state()(fusion::kAyScale);
+      const double variance_before = ekf.covariance()(fusion::kAyScale, fusion::kAyScale);
+      ekf.step(s.measurement);
+      const bool held = ekf.state()(fusion::kAyScale) == before &&
+                        ekf.covariance()(fusion::kAyScale, fusion::kAyScale) == variance_before;
+      if (!held) ++c.moved;
+      if (held && model.lateral_accel(ekf.state(), s.measurement).utilisation >= 0.95) ++c.held_at_limit;
+    }
+    return c;
+  };
+  const Counts never = count(1e-12);
+  const Counts by_default = count(fs.scale_utilisation);
+  std::printf("low-mu slalom to the limit: s moved on %d steps (default threshold), %d (threshold 0); "
+              "held at rho >= 0.95 on %d\n", by_default.moved, never.moved, by_default.held_at_limit);
+  EXPECT_EQ(never.moved, 0);
+  EXPECT_GT(by_default.moved, 0);
+  EXPECT_GT(by_default.held_at_limit, 0);
+}
+
 TEST(FusionEkf, FrictionIsLearnedNearTheLimitOnLowFriction) {
   const VehicleParams v = test::big_suv();
   FusionSettings fs;

@@ -49,7 +49,9 @@
 //      ≥ cornering_accel_mps2 (∂h/∂k comes from the measured δ and r: below that force it is their noise,
 //      uncorrelated with ay,m, and regressing on it pulls k̂ towards 0, errors-in-variables attenuation,
 //      Söderström, Automatica 43(6), 2007). Outside: holds. Bounds [min, max]_cornering_scale (clamped).
-//   s  ay scale (roll gravity, sensor scale): learns as k (s·ay is noise below it); outside: holds. No
+//   s  ay scale (roll gravity, sensor scale): learns as k (s·ay is noise below it) while the tire
+//      utilisation ρ < scale_utilisation (near the limit ∂h/∂k vanishes and ∂h/∂s = F/m does not, so the
+//      tire law's shape error would be learned as s, fusion_settings.hpp); outside: holds. No
 //      bound; prior σ initial_scale_std. In steady cornering s and k explain one ay together: their sum
 //      is what the data sees, the prior splits it.
 //   µ  peak friction: learns where ρ ≥ friction_utilisation (the brush law is nearly linear below it

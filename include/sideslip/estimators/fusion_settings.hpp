@@ -91,6 +91,14 @@ struct FusionSettings {
   bool excitation_gates = true;
   double cornering_accel_mps2 = 0.3;
   double friction_utilisation = 0.35;
+  // s holds, too, where ρ ≥ `scale_utilisation`: towards the limit ∂h/∂k vanishes (the brush law's
+  // force no longer depends on its stiffness) while ∂h/∂s = F/m is at its largest, so the tire law's
+  // shape error there would all be learned as an ay scale, which then bends the kinematic vy' =
+  // (ay,m − b)/(1 + s) − r vx (a 100 km/h step steer: ŝ 0 → 0.033 at the turn-in, β̂ 1.2° beyond β).
+  // Chosen in round 5 on the tuning half and the REVS calibration part from 0.5, 0.7, 0.8, 0.85, 0.9,
+  // 0.95 and none: 0.85-0.95 tie (worst tuning ratio 2.70-2.87× against 3.31× without, REVS calibration
+  // max 1.35-1.39° against 1.41°), below 0.85 the REVS calibration max grows to 2.3-3.3°; 0.9 for the margin.
+  double scale_utilisation = 0.9;
 
   double initial_vx_std_mps = 0.1;  // P0 as the paper's EKF [A]
   double initial_vy_std_mps = 0.1;
