@@ -27,6 +27,7 @@
 #include "sideslip/sim/maneuver.hpp"
 #include "sideslip/sim/shipped_maneuvers.hpp"
 #include "sideslip/sim/simulation_bounds.hpp"
+#include "sideslip/sim/simulation_table.hpp"
 #include "sideslip/sim/simulator.hpp"
 #include "sideslip/sim/surface.hpp"
 #include "sideslip/truth/truth_source.hpp"
@@ -130,12 +131,11 @@ void run_replay(const SimulateArgs& args) {
 
   const SimulationNames names;
   const ReplayedTruth replayed = replay(request, names);
-  write_file_atomically(args.output, format_maneuver_csv(replayed.simulated.result.table), inputs);
+  write_file_atomically(args.output, format_maneuver_csv(sim::simulation_table(replayed.simulated.result)), inputs);
   const ReplayOutcome outcome = replay_outcome(replayed);
   ReplayComparison comparison;
   if (outcome.status == "completed")
-    comparison = compare_replay(
-        simulated_trace(replayed.simulated, load_vehicle_file(request.vehicle).params), replayed.measured);
+    comparison = compare_replay(replayed.simulated.result.trace, replayed.measured);
   print_result(args.format == "json" ? format_replay_json(request.log.path, replayed, comparison)
                                      : format_replay_table(request.log.path, replayed, comparison));
   if (outcome.status != "completed")
@@ -178,7 +178,7 @@ void run_simulate(const SimulateArgs& args) {
   const sim::SimulationResult& result = simulated.result;
   const sim::ManeuverSpec& maneuver = simulated.maneuver;
   const sim::SimOptions& options = simulated.options;
-  write_file_atomically(args.output, format_maneuver_csv(result.table), inputs);
+  write_file_atomically(args.output, format_maneuver_csv(sim::simulation_table(result)), inputs);
 
   const sim::SimSummary& s = result.summary;
   print_log(fmt::format(

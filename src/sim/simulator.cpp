@@ -16,32 +16,6 @@
 namespace sideslip::sim {
 namespace {
 
-enum Column : std::size_t {
-  kColTime,
-  kColVx,
-  kColVy,
-  kColBeta,
-  kColYawRate,
-  kColAx,
-  kColAy,
-  kColAxSm,
-  kColAySm,
-  kColSteerL1,
-  kColSteerR1,
-  kColSteerSw,
-  kColSpinL1,
-  kColSpinR1,
-  kColSpinL2,
-  kColSpinR2,
-  kColRoll,
-  kColPitch,
-  kColYaw,
-  kColX,
-  kColY,
-  kColStation,
-  kColumnCount
-};
-
 // Whole number of `step` in `span`, or InputError.
 long long whole_steps(double span, double step, const char* what) {
   const double n = span / step;
@@ -74,14 +48,6 @@ std::string output_step_problem(double output_step_s, double integration_step_s)
     return fmt::format("must be in [the integration step {} s, {} s] (got {})", integration_step_s,
                        kMaxOutputStep_s, output_step_s);
   return {};
-}
-
-const std::vector<std::string>& simulator_column_names() {
-  static const std::vector<std::string> names{
-      "Time",  "Vx",       "Vy",       "Beta",     "AVz",    "Ax",     "Ay",     "Ax_SM",
-      "Ay_SM", "Steer_L1", "Steer_R1", "Steer_SW", "AVy_L1", "AVy_R1", "AVy_L2", "AVy_R2",
-      "Roll",  "Pitch",    "Yaw",      "Xo",       "Yo",     "Station"};
-  return names;
 }
 
 SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& maneuver,
@@ -137,14 +103,10 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
   }
 
   SimulationResult result;
-  ManeuverTable& table = result.table;
+  Trace& trace = result.trace;
   SimSummary& summary = result.summary;
-  table.source = maneuver.name;
-  table.names = simulator_column_names();
-  table.columns.assign(kColumnCount, {});
+  trace.source = maneuver.name;
   const double max_duration = maneuver.duration_s;
-  const auto expected_rows = static_cast<std::size_t>(max_duration / options.output_step_s) + 2;
-  for (auto& c : table.columns) c.reserve(expected_rows);
   summary.min_lane_margin_m = std::numeric_limits<double>::infinity();
 
   VehicleOutputs outputs;
@@ -228,30 +190,24 @@ SimulationResult run_simulation(const SimVehicle& vehicle, const ManeuverSpec& m
       ay_sm -= model.roll_arm_m() * outputs.derivative[kRollRate];
       ax_sm += model.pitch_arm_m() * outputs.derivative[kPitchRate];
     }
-    const double steer_deg = units::rad_to_deg(inputs.steer_front_rad);
-    const double values[kColumnCount] = {time_s,
-                                         units::mps_to_kmh(x[kVx]),
-                                         units::mps_to_kmh(x[kVy]),
-                                         units::rad_to_deg(std::atan2(x[kVy], x[kVx])),
-                                         units::rad_to_deg(x[kYawRate]),
-                                         units::mps2_to_g(ax),
-                                         units::mps2_to_g(ay),
-                                         units::mps2_to_g(ax_sm),
-                                         units::mps2_to_g(ay_sm),
-                                         steer_deg,
-                                         steer_deg,
-                                         units::rad_to_deg(steering_wheel),
-                                         units::rad_s_to_rpm(x[kSpinFrontLeft]),
-                                         units::rad_s_to_rpm(x[kSpinFrontRight]),
-                                         units::rad_s_to_rpm(x[kSpinRearLeft]),
-                                         units::rad_s_to_rpm(x[kSpinRearRight]),
-                                         units::rad_to_deg(roll),
-                                         units::rad_to_deg(pitch),
-                                         units::rad_to_deg(x[kYaw]),
-                                         x[kPosX],
-                                         x[kPosY],
-                                         x[kDistance]};
-    for (std::size_t c = 0; c < kColumnCount; ++c) table.columns[c].push_back(values[c]);
+    trace.time_s.push_back(time_s);
+    trace.vx_mps.push_back(x[kVx]);
+    trace.vy_mps.push_back(x[kVy]);
+    trace.beta_rad.push_back(std::atan2(x[kVy], x[kVx]));
+    trace.yaw_rate_rad_s.push_back(x[kYawRate]);
+    trace.ax_mps2.push_back(ax);
+    trace.ay_mps2.push_back(ay);
+    trace.steer_rad.push_back(inputs.steer_front_rad);
+    result.steering_wheel_rad.push_back(steering_wheel);
+    for (std::size_t w = 0; w < 4; ++w) trace.wheel_spin_rad_s[w].push_back(x[kSpinFrontLeft + w]);
+    trace.ax_sm_mps2.push_back(ax_sm);
+    trace.ay_sm_mps2.push_back(ay_sm);
+    trace.roll_rad.push_back(roll);
+    trace.pitch_rad.push_back(pitch);
+    trace.yaw_rad.push_back(x[kYaw]);
+    trace.x_m.push_back(x[kPosX]);
+    trace.y_m.push_back(x[kPosY]);
+    trace.station_m.push_back(x[kDistance]);
 
     accumulate_summary(outputs);
   };

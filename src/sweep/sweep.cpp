@@ -155,7 +155,7 @@ void prepare_replayed_truth(Truth& t) {
   // The replayed trace spans the window already (in the log's clock): it is run whole.
   RunConfig whole = t.run;
   whole.window = {};
-  t.at_period = truth_at_period(simulated_trace(replayed.simulated, t.vehicle), whole,
+  t.at_period = truth_at_period(replayed.simulated.result.trace, whole,
                                 fmt::format("case '{}': key 'window'", t.case_name))
                     .at_period;
 }
@@ -181,9 +181,9 @@ void prepare_truth(Truth& t) {
         "simulated: {} at {} km/h, mu left {} / right {}{}{}", simulated.maneuver.name, s.speed_kmh,
         s.mu_left, s.mu_right, s.vehicle.empty() ? "" : ", truth vehicle " + s.vehicle,
         s.vehicle_simulation_patch.empty() ? "" : ", vehicle patch " + s.vehicle_simulation_patch.dump());
-    simulated.result.table.source = fmt::format("case '{}' ({})", t.case_name, t.source);
+    simulated.result.trace.source = fmt::format("case '{}' ({})", t.case_name, t.source);
     const std::string what = fmt::format("case '{}': key 'window'", t.case_name);
-    t.at_period = truth_at_period(simulated_trace(simulated, t.vehicle), t.run, what).at_period;
+    t.at_period = truth_at_period(simulated.result.trace, t.run, what).at_period;
   } else if (t.replay) {
     prepare_replayed_truth(t);
   } else {

@@ -191,7 +191,7 @@ ReplayedTruth replay(const ReplayRequest& request, const SimulationNames& names)
   } catch (const InputError& e) {
     throw InputError(prefixed(names.where, fmt::format("{}: {}", request.vehicle, e.what())));
   }
-  for (double& t : out.simulated.result.table.columns.front()) t += t0;  // the log's clock
+  for (double& t : out.simulated.result.trace.time_s) t += t0;  // the log's clock
   return out;
 }
 
@@ -211,10 +211,6 @@ void check_not_diverged(const SimulatedTruth& truth, const SimulationNames& name
                   "vehicle value at the edge of its range, or {} = {} s too long for it",
                   truth.vehicle_path, truth.result.summary.simulated_s, names.integration_step,
                   truth.options.integration_step_s)));
-}
-
-Trace simulated_trace(const SimulatedTruth& truth, const VehicleParams& vehicle) {
-  return trace_from_table(truth.result.table, carsim_column_map(), vehicle);  // the simulator's columns
 }
 
 }  // namespace sideslip

@@ -31,7 +31,7 @@ sideslip::sim::SimulationResult simulator_page_example() {
   options.stiffness_friction_exponent = 1.0;  // overrides the vehicle file's p (std::optional)
   const sim::SimulationResult result =
       sim::run_simulation(vehicle, maneuver, sim::surface_from_name("split", "mu"), options);
-  // result.table: the CSV's columns (a ManeuverTable); result.summary: completed, spun_out, peaks
+  // result.trace: the samples in SI (a Trace); result.summary: completed, spun_out, peaks
   // end
   return result;
 }
@@ -83,7 +83,7 @@ TEST(DocSnippets, TheSimulatorExampleRunsABankedSplitMuLaneChange) {
   fs::current_path(before);
   EXPECT_FALSE(result.summary.diverged);
   EXPECT_GT(result.summary.simulated_s, 1.0);
-  EXPECT_GT(result.table.rows(), 100u);
+  EXPECT_GT(result.trace.size(), 100u);
 }
 
 }  // namespace

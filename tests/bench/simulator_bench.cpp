@@ -33,7 +33,7 @@ void simulate(benchmark::State& state, const char* maneuver, double mu_left, dou
   for (auto _ : state) {
     const sim::SimulationResult r = sim::run_simulation(vehicle(), spec, {mu_left, mu_right}, options);
     simulated_s += r.summary.simulated_s;
-    benchmark::DoNotOptimize(r.table.columns.data());
+    benchmark::DoNotOptimize(r.trace.time_s.data());
   }
   // Simulated seconds per wall second: the real-time factor.
   state.counters["realtime_factor"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);

@@ -94,7 +94,7 @@ FusionRun run_fusion(const std::string& vehicle, const std::string& maneuver, do
                               {"sensors", {{"preset", "paper"}, {"speed_source", "wheels"}}},
                               {"estimators", {{"ids", {"fusion"}}}}},
                              "invariant test");
-    const TruthAtPeriod truth = truth_at_period(trace_from_table(sim.table, carsim_column_map(), sv.nominal),
+    const TruthAtPeriod truth = truth_at_period(sim.trace,
                                                 config, "invariant test");
     const MeasuredStream stream = measure(truth.at_period, sv.nominal, config, seed_index, "invariant test");
     out.settings = config.estimators.fusion;

@@ -18,7 +18,6 @@ namespace sideslip::sim {
 namespace {
 
 using testing::big_suv;
-using testing::column;
 
 TEST(AccelerometerRotationTerms, AreTheTangentialAccelerationOfTheSprungMassAboutItsAxes) {
   // A steering step, coasting: after the step every input is constant, so roll and pitch are smooth and
@@ -28,17 +27,20 @@ TEST(AccelerometerRotationTerms, AreTheTangentialAccelerationOfTheSprungMassAbou
   m.longitudinal = {LongitudinalMode::kCoast, 0.0, 0.0};
   SimOptions o = testing::options_at(units::kmh_to_mps(60.0));
   o.output_step_s = 0.001;  // fine sampling: the second differences below are then accurate to O(1e-6)
-  const ManeuverTable plain = run_simulation(big_suv(), m, {0.85, 0.85}, o).table;
+  const Trace plain = run_simulation(big_suv(), m, {0.85, 0.85}, o).trace;
   o.accelerometer_rotation_terms = true;
-  const ManeuverTable with = run_simulation(big_suv(), m, {0.85, 0.85}, o).table;
+  const Trace with = run_simulation(big_suv(), m, {0.85, 0.85}, o).trace;
   const VehicleModel model(big_suv());
   const double h_roll = model.roll_arm_m(), h_pitch = model.pitch_arm_m();
   EXPECT_NEAR(h_roll, 0.385, 0.001);  // configs/vehicles/README.md
 
   // Everything but the accelerometer columns is the same run.
-  for (const char* name : {"Vy", "AVz", "Ay", "Roll", "Pitch"})
-    EXPECT_TRUE(column(plain, name) == column(with, name));
-  const auto &time = column(with, "Time"), &roll = column(with, "Roll"), &pitch = column(with, "Pitch");
+  EXPECT_TRUE(plain.vy_mps == with.vy_mps);
+  EXPECT_TRUE(plain.yaw_rate_rad_s == with.yaw_rate_rad_s);
+  EXPECT_TRUE(plain.ay_mps2 == with.ay_mps2);
+  EXPECT_TRUE(plain.roll_rad == with.roll_rad);
+  EXPECT_TRUE(plain.pitch_rad == with.pitch_rad);
+  const auto &time = with.time_s, &roll = with.roll_rad, &pitch = with.pitch_rad;
   double worst_y = 0, worst_x = 0, peak_y = 0, peak_x = 0;
   for (std::size_t i = 1; i + 1 < time.size(); ++i) {
     // The step at 1 s: the accelerations jump there, a difference across it is no second derivative;
@@ -47,10 +49,10 @@ TEST(AccelerometerRotationTerms, AreTheTangentialAccelerationOfTheSprungMassAbou
     if (time[i] < 0.05 || (time[i] > m.open_loop.start_s - 1.5e-3 && time[i] < m.open_loop.start_s + 0.05))
       continue;
     const double h = time[i + 1] - time[i];
-    const double roll_acc = units::deg_to_rad(roll[i + 1] - 2 * roll[i] + roll[i - 1]) / (h * h);
-    const double pitch_acc = units::deg_to_rad(pitch[i + 1] - 2 * pitch[i] + pitch[i - 1]) / (h * h);
-    const double dy = units::g_to_mps2(column(with, "Ay_SM")[i] - column(plain, "Ay_SM")[i]);
-    const double dx = units::g_to_mps2(column(with, "Ax_SM")[i] - column(plain, "Ax_SM")[i]);
+    const double roll_acc = (roll[i + 1] - 2 * roll[i] + roll[i - 1]) / (h * h);
+    const double pitch_acc = (pitch[i + 1] - 2 * pitch[i] + pitch[i - 1]) / (h * h);
+    const double dy = with.ay_sm_mps2[i] - plain.ay_sm_mps2[i];
+    const double dx = with.ax_sm_mps2[i] - plain.ax_sm_mps2[i];
     worst_y = std::max(worst_y, std::abs(dy + h_roll * roll_acc));
     worst_x = std::max(worst_x, std::abs(dx - h_pitch * pitch_acc));
     peak_y = std::max(peak_y, std::abs(dy));

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sideslip/formats/maneuver_csv_writer.hpp"
+#include "sideslip/sim/simulation_table.hpp"
 #include "sideslip/units.hpp"
 #include "sim_test_support.hpp"
 
@@ -71,9 +72,8 @@ TEST(CsvKinematics, AccelerationsMatchTheVelocitiesInEveryPaperManeuver) {
   for (const auto& [name, mu, speed_kmh] :
        {std::tuple{"dlc", 0.85, 80.0}, std::tuple{"slalom", 0.85, 90.0}, std::tuple{"slalom", 0.35, 50.0},
         std::tuple{"straight_bank", 0.85, 72.0}}) {  // on a bank the identity holds too (Ay excludes g)
-    const ManeuverTable t = sim::run_simulation(big_suv(), shipped_maneuver(name), {mu, mu},
-                                                options_at(units::kmh_to_mps(speed_kmh)))
-                                .table;
+    const ManeuverTable t = sim::simulation_table(sim::run_simulation(
+        big_suv(), shipped_maneuver(name), {mu, mu}, options_at(units::kmh_to_mps(speed_kmh))));
     const Residuals res = kinematic_residuals(parse(format_maneuver_csv(t)));
     EXPECT_LT(res.worst_lateral, 0.01) << name;
     EXPECT_LT(res.rms_lateral, 0.002) << name;
@@ -86,8 +86,8 @@ TEST(CsvKinematics, AccelerationsMatchTheVelocitiesInEveryPaperManeuver) {
 
 // The check can fail: a sign error in the identity is caught.
 TEST(CsvKinematics, AWrongSignIsDetected) {
-  ManeuverTable t =
-      sim::run_simulation(big_suv(), shipped_maneuver("slalom"), {0.85, 0.85}, options_at(25.0)).table;
+  ManeuverTable t = sim::simulation_table(
+      sim::run_simulation(big_suv(), shipped_maneuver("slalom"), {0.85, 0.85}, options_at(25.0)));
   for (double& v : t.columns[t.find("AVz")]) v = -v;
   EXPECT_GT(kinematic_residuals(parse(format_maneuver_csv(t))).worst_lateral, 1.0);
 }

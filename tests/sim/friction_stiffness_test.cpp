@@ -21,7 +21,6 @@ namespace sideslip::sim {
 namespace {
 
 using testing::big_suv;
-using testing::column;
 using testing::open_loop_constant;
 using testing::options_at;
 
@@ -114,13 +113,11 @@ TEST(FrictionStiffness, NothingChangesAtTheReferenceFriction) {
   SimOptions with = options_at(units::kmh_to_mps(80.0)), without = with;
   with.stiffness_friction_exponent = 1.0;
   const ManeuverSpec dlc = testing::shipped_maneuver("dlc");
-  const ManeuverTable a = run_simulation(big_suv(), dlc, {0.85, 0.85}, with).table;
-  const ManeuverTable b = run_simulation(big_suv(), dlc, {0.85, 0.85}, without).table;
-  EXPECT_TRUE(a.columns == b.columns);
+  EXPECT_TRUE(testing::same_samples(run_simulation(big_suv(), dlc, {0.85, 0.85}, with),
+                                     run_simulation(big_suv(), dlc, {0.85, 0.85}, without)));
   // ... and on low µ it is not (the option acts).
-  const ManeuverTable c = run_simulation(big_suv(), dlc, {0.35, 0.35}, with).table;
-  const ManeuverTable d = run_simulation(big_suv(), dlc, {0.35, 0.35}, without).table;
-  EXPECT_FALSE(c.columns == d.columns);
+  EXPECT_FALSE(testing::same_samples(run_simulation(big_suv(), dlc, {0.35, 0.35}, with),
+                                      run_simulation(big_suv(), dlc, {0.35, 0.35}, without)));
 }
 
 // The steady circle at small lateral acceleration on µ = 0.5 with p = 1 agrees with the linear bicycle
@@ -133,10 +130,10 @@ TEST(FrictionStiffness, SteadyCircleMatchesTheBicycleModelWithScaledStiffnesses)
   o.stiffness_friction_exponent = 1.0;
   const SimulationResult run = run_simulation(v, open_loop_constant(sw, 0.5, 12.0), {mu, mu}, o);
   ASSERT_TRUE(run.summary.completed);
-  const auto last = [&](const char* name) { return column(run.table, name).back(); };
+  const Trace& t = run.trace;
   const double m = v.nominal.mass_kg, a = v.nominal.cg_to_front_axle_m, b = v.nominal.cg_to_rear_axle_m;
   const double wheelbase = a + b, delta = sw / v.nominal.steering_ratio;
-  const double vx = units::kmh_to_mps(last("Vx"));
+  const double vx = t.vx_mps.back();
   const auto bicycle = [&](double scale, double& r, double& beta) {
     const double cf = v.nominal.cornering_stiffness_front_n_per_rad * scale,
                  cr = v.nominal.cornering_stiffness_rear_n_per_rad * scale;
@@ -147,8 +144,8 @@ TEST(FrictionStiffness, SteadyCircleMatchesTheBicycleModelWithScaledStiffnesses)
   double r_scaled, beta_scaled, r_unscaled, beta_unscaled;
   bicycle(mu / v.tire.reference_friction, r_scaled, beta_scaled);
   bicycle(1.0, r_unscaled, beta_unscaled);
-  const double r_sim = units::deg_to_rad(last("AVz")), beta_sim = units::deg_to_rad(last("Beta"));
-  EXPECT_LT(std::abs(last("Ay")), 0.2 * mu / 0.85);  // the share of µ g of the µ_ref steady-circle test
+  const double r_sim = t.yaw_rate_rad_s.back(), beta_sim = t.beta_rad.back();
+  EXPECT_LT(std::abs(units::mps2_to_g(t.ay_mps2.back())), 0.2 * mu / 0.85);  // the share of µ g of the µ_ref steady-circle test
   EXPECT_NEAR(r_sim, r_scaled, 0.05 * std::abs(r_scaled));
   EXPECT_NEAR(beta_sim, beta_scaled, 0.05 * std::abs(beta_scaled));
   // The two models differ by far more than the tolerance, so the check tells them apart.

@@ -81,11 +81,10 @@ TEST(PreviewDriver, ConvergesOntoAnOffsetPath) {
   m.end_x_m = 150.0;
   const SimulationResult run = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0));
   ASSERT_TRUE(run.summary.completed);
-  const auto& y = testing::column(run.table, "Yo");
-  const auto& yaw = testing::column(run.table, "Yaw");
+  const auto& y = run.trace.y_m;
   const double final_y = y.back();
   EXPECT_NEAR(final_y, 1.0, 0.01);
-  EXPECT_NEAR(yaw.back(), 0.0, 0.05);
+  EXPECT_NEAR(units::rad_to_deg(run.trace.yaw_rad.back()), 0.0, 0.05);
   double overshoot = 0;
   for (double v : y) overshoot = std::max(overshoot, v - 1.0);
   EXPECT_LT(overshoot, 0.1);

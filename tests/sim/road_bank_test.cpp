@@ -17,7 +17,6 @@ namespace sideslip::sim {
 namespace {
 
 using testing::big_suv;
-using testing::column;
 using testing::options_at;
 using testing::shipped_maneuver;
 constexpr double kGravity_mps2 = units::kStandardGravity_mps2;
@@ -78,9 +77,9 @@ TEST(BankedRoad, WheelLoadsSumToTheNormalWeightAndShiftToTheLowSide) {
 TEST(BankedRoad, WithoutSteeringTheVehicleDriftsDownhill) {
   ManeuverSpec m = testing::open_loop_constant(0.0, 0.0, 4.0);
   m.bank = {-1.0, 1e6, units::deg_to_rad(5.0), 0.0};
-  const ManeuverTable t = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0)).table;
-  EXPECT_LT(column(t, "Yo").back(), -0.5);
-  EXPECT_GT(column(t, "Ay_SM").back(), 0.05);
+  const Trace t = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0)).trace;
+  EXPECT_LT(t.y_m.back(), -0.5);
+  EXPECT_GT(units::mps2_to_g(t.ay_sm_mps2.back()), 0.05);
 }
 
 // Steady straight driving on a constant bank with the driver holding the line: the tires carry the
@@ -93,9 +92,8 @@ TEST(BankedRoad, AccelerometerSeesTheBankAndTheKinematicAyDoesNot) {
   const double bank = m.bank.angle_rad;
   const SimulationResult run = run_simulation(v, m, {0.85, 0.85}, options_at(20.0));
   ASSERT_TRUE(run.summary.completed);
-  const auto &station = column(run.table, "Station"), &ay = column(run.table, "Ay"),
-             &ay_sm = column(run.table, "Ay_SM"), &roll = column(run.table, "Roll"),
-             &yo = column(run.table, "Yo");
+  const auto &station = run.trace.station_m, &ay = run.trace.ay_mps2, &ay_sm = run.trace.ay_sm_mps2,
+             &roll = run.trace.roll_rad, &yo = run.trace.y_m;
   const double hs = v.sprung_cg_height_m(), wheelbase = v.wheelbase_m();
   const double h_axis = (v.roll_centre_height_front_m * v.nominal.cg_to_rear_axle_m +
                          v.roll_centre_height_rear_m * v.nominal.cg_to_front_axle_m) /
@@ -114,11 +112,11 @@ TEST(BankedRoad, AccelerometerSeesTheBankAndTheKinematicAyDoesNot) {
     if (station[i] < m.bank.start_station_m + m.bank.ramp_m + 100.0 ||
         station[i] > m.bank.end_station_m - m.bank.ramp_m)
       continue;
-    const double phi = units::deg_to_rad(roll[i]);
-    roll_on_bank_deg = roll[i];
-    const double error = ay_sm[i] - ay[i] - std::sin(bank + phi);  // in g
+    const double phi = roll[i];
+    roll_on_bank_deg = units::rad_to_deg(roll[i]);
+    const double error = units::mps2_to_g(ay_sm[i] - ay[i]) - std::sin(bank + phi);  // in g
     worst = std::max(worst, std::abs(error));
-    EXPECT_LT(std::abs(ay[i]), 2e-3);                       // the kinematic Ay: no bank in it
+    EXPECT_LT(std::abs(units::mps2_to_g(ay[i])), 2e-3);  // the kinematic Ay (g): no bank in it
     EXPECT_NEAR(phi, roll_expected, 0.01 * roll_expected);  // steady roll on the bank
     // The driver holds the line; its preview law has no integral action, so the constant downhill force
     // leaves a steady offset (6 cm at 5° and 72 km/h).
@@ -137,14 +135,14 @@ TEST(BankedRoad, AccelerometerSeesTheBankAndTheKinematicAyDoesNot) {
 // and zero bank everywhere gives the same table as no bank at all.
 TEST(BankedRoad, ZeroBankIsTheLevelRoad) {
   ManeuverSpec m = shipped_maneuver("straight_bank");
-  const ManeuverTable banked = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0)).table;
+  const SimulationResult banked = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0));
   m.bank.angle_rad = 0.0;
-  const ManeuverTable zero = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0)).table;
+  const SimulationResult zero = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0));
   m.bank = BankSection{};
-  const ManeuverTable none = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0)).table;
-  EXPECT_TRUE(zero.columns == none.columns);
-  EXPECT_FALSE(banked.columns == none.columns);
-  for (double v : column(none, "Ay_SM")) EXPECT_LT(std::abs(v), 1e-5);
+  const SimulationResult none = run_simulation(big_suv(), m, {0.85, 0.85}, options_at(20.0));
+  EXPECT_TRUE(testing::same_samples(zero, none));
+  EXPECT_FALSE(testing::same_samples(banked, none));
+  for (double v : none.trace.ay_sm_mps2) EXPECT_LT(std::abs(units::mps2_to_g(v)), 1e-5);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 #pragma once
 // Shared fixtures of the simulator tests: the shipped Big SUV and maneuver configs, and open-loop specs.
 #include <string>
+#include <vector>
 
 #include "sideslip/config/maneuver_json.hpp"
 #include "sideslip/config/sim_vehicle_json.hpp"
+#include "sideslip/signals.hpp"
 #include "sideslip/sim/maneuver.hpp"
 #include "sideslip/sim/sim_vehicle.hpp"
 #include "sideslip/sim/simulator.hpp"
@@ -41,9 +43,15 @@ inline SimOptions options_at(double speed_mps) {
   return o;
 }
 
-// Column `name` of a simulator table.
-inline const std::vector<double>& column(const ManeuverTable& t, const std::string& name) {
-  return t.columns.at(t.find(name));
+// Whether two runs recorded the same samples, number for number: the time, every signal of the trace
+// and the steering-wheel angle.
+inline bool same_samples(const SimulationResult& a, const SimulationResult& b) {
+  bool same = a.trace.time_s == b.trace.time_s && a.steering_wheel_rad == b.steering_wheel_rad;
+  Trace other = b.trace;  // for_each_sampled_signal's second trace is written to
+  for_each_sampled_signal(a.trace, other, [&](const std::vector<double>& x, const std::vector<double>& y) {
+    same = same && x == y;
+  });
+  return same;
 }
 
 }  // namespace sideslip::sim::testing

@@ -10,8 +10,8 @@
 #include "sideslip/eval/replay_validation.hpp"
 #include "sideslip/formats/maneuver_csv_writer.hpp"
 #include "sideslip/reports/replay_report.hpp"
+#include "sideslip/sim/simulation_table.hpp"
 #include "sideslip/truth/truth_source.hpp"
-#include "support/big_suv_params.hpp"
 #include "support/cli_runner.hpp"
 #include "support/replay_reproduction.hpp"
 #include "support/source_dir.hpp"
@@ -31,7 +31,7 @@ class Replay : public ::testing::Test {
     r.speed_kmh = speed_kmh;
     const SimulatedTruth truth = simulate(r, kVehicle, {});
     const fs::path path = scratch_.path() / (maneuver + ".csv");
-    testing::write_file(path, format_maneuver_csv(truth.result.table));
+    testing::write_file(path, format_maneuver_csv(sim::simulation_table(truth.result)));
     return path.string();
   }
   ReplayRequest request(const std::string& log) const {
@@ -51,7 +51,7 @@ TEST_F(Replay, TheSimulatorsOwnOutputIsReproducedWithinIntegrationError) {
       const ReplayedTruth replayed = replay(request(simulated_log(maneuver, speed)), {});
       EXPECT_EQ(replay_outcome(replayed).status, "completed");
       const ReplayComparison c =
-          compare_replay(simulated_trace(replayed.simulated, testing::big_suv_params()), replayed.measured);
+          compare_replay(replayed.simulated.result.trace, replayed.measured);
       EXPECT_GT(c.time_s.size(), 900u);
       testing::expect_within_integration_error(c);
     }
@@ -64,7 +64,7 @@ TEST_F(Replay, TheLogsClockAndWindowCarryOver) {
     r.window.start_s = 2.0;
     r.window.end_s = 6.0;
     const ReplayedTruth replayed = replay(r, {});
-    const std::vector<double>& time = replayed.simulated.result.table.columns.front();
+    const std::vector<double>& time = replayed.simulated.result.trace.time_s;
     EXPECT_NEAR(time.front(), 2.0, 1e-9);
     EXPECT_NEAR(time.back(), 6.0, 1e-9);
     EXPECT_NEAR(replayed.measured.time_s.front(), 2.0, 1e-9);

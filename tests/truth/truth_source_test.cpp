@@ -113,14 +113,12 @@ TEST(TruthSimulation, TheRotationTermsChangeOnlyTheSprungMassAccelerometer) {
     const SimulatedTruth a = simulate(plain, "configs/vehicles/big_suv.json", {});
     const SimulatedTruth b = simulate(rotation, "configs/vehicles/big_suv.json", {});
     EXPECT_EQ(a.vehicle_path, "configs/vehicles/big_suv.json");
-    const ManeuverTable& ta = a.result.table;
-    const ManeuverTable& tb = b.result.table;
-    EXPECT_EQ(ta.columns[ta.find("Ay")], tb.columns[tb.find("Ay")]);
-    EXPECT_EQ(ta.columns[ta.find("Beta")], tb.columns[tb.find("Beta")]);
-    EXPECT_NE(ta.columns[ta.find("Ay_SM")], tb.columns[tb.find("Ay_SM")]);
+    const Trace& ta = a.result.trace;
+    const Trace& tb = b.result.trace;
+    EXPECT_EQ(ta.ay_mps2, tb.ay_mps2);
+    EXPECT_EQ(ta.beta_rad, tb.beta_rad);
+    EXPECT_NE(ta.ay_sm_mps2, tb.ay_sm_mps2);
     check_not_diverged(a, {});
-    const Trace trace = simulated_trace(a, testing::big_suv_params());
-    EXPECT_EQ(trace.size(), ta.rows());
   });
 }
 

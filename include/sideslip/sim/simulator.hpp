@@ -1,13 +1,13 @@
 #pragma once
 // Runs a maneuver on the reference vehicle: fixed-step RK4 of the vehicle model (default 1 ms), the
-// driver and speed controller at a lower rate (default 100 Hz, zero-order hold in between), and a
-// CarSim-style table sampled every output step (default 0.01 s) in CarSim units (km/h, g, deg, deg/s,
-// rpm; ISO 8855 signs, docs/formats.md#units).
+// driver and speed controller at a lower rate (default 100 Hz, zero-order hold in between), and a SI
+// Trace sampled every output step (default 0.01 s; ISO 8855 signs). `simulate -o` writes it as a
+// CarSim-unit table (sim/simulation_table.hpp).
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "sideslip/formats/maneuver_table.hpp"
+#include "sideslip/signals.hpp"
 #include "sideslip/sim/maneuver.hpp"
 #include "sideslip/sim/sim_vehicle.hpp"
 #include "sideslip/sim/surface.hpp"
@@ -62,14 +62,14 @@ struct SimSummary {
 };
 
 struct SimulationResult {
-  ManeuverTable table;
+  // The recorded samples in SI: every signal of a Trace but the wheel speeds and recorded estimates,
+  // source the maneuver's name. steer_rad is the road-wheel angle δ, the same at both front wheels.
+  Trace trace;
+  std::vector<double> steering_wheel_rad;  // the driver's steering-wheel angle (δ × ratio), per sample
   SimSummary summary;
 };
 
 inline constexpr double kSpinOutBeta_rad = 0.5236;  // 30°: no driver recovers from there
-
-// The CSV columns the simulator writes, in order (CarSim's names and units: column_map's defaults).
-const std::vector<std::string>& simulator_column_names();
 
 // Throws InputError on inconsistent options (steps not multiples, non-positive speed, exponent outside
 // [0, 1]).

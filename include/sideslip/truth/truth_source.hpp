@@ -72,7 +72,7 @@ struct SimulationNames {
 };
 
 struct SimulatedTruth {
-  sim::SimulationResult result;  // the table in CarSim units, the summary
+  sim::SimulationResult result;  // the SI trace, the summary
   sim::ManeuverSpec maneuver;
   sim::SurfaceSpec surface;
   sim::SimOptions options;
@@ -102,7 +102,7 @@ struct ReplayRequest {
 };
 struct ReplayedTruth {
   Trace measured;            // the window of the log (SI), what the replay is compared with
-  SimulatedTruth simulated;  // its Time column in the log's clock (from the window's first sample)
+  SimulatedTruth simulated;  // its time in the log's clock (from the window's first sample)
 };
 // InputError naming the log (line, column), the vehicle file or the flag, like `run` and `simulate`.
 // A spun-out or diverged replay is returned: the caller reports it (replay_outcome below).
@@ -114,8 +114,5 @@ struct ReplayOutcome {
   double at_s = 0.0;   // the time the replay ended
 };
 ReplayOutcome replay_outcome(const ReplayedTruth& replayed);
-
-// The simulated table as a SI Trace, for estimators told `vehicle`.
-Trace simulated_trace(const SimulatedTruth& truth, const VehicleParams& vehicle);
 
 }  // namespace sideslip
