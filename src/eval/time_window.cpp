@@ -28,6 +28,18 @@ void copy_rows(const Trace& in, Trace& out, std::size_t first, std::size_t last)
   for_each_sampled_signal(in, out, slice);
 }
 
+// `samples` (the log or its window) at the period: the resampled trace, how, and the rows it came from.
+WindowedTrace resampled_rows(const Trace& samples, double period_s) {
+  WindowedTrace out;
+  ResampledTrace r = resample(samples, period_s);
+  out.trace = std::move(r.trace);
+  out.method = r.method;
+  out.rows = samples.size();
+  out.first_row_s = samples.time_s.front();
+  out.last_row_s = samples.time_s.back();
+  return out;
+}
+
 }  // namespace
 
 Trace cut_to_window(const Trace& log, const TimeWindow& window, double period_s, std::string_view what) {
@@ -67,23 +79,8 @@ Trace cut_to_window(const Trace& log, const TimeWindow& window, double period_s,
 
 WindowedTrace resample_window(const Trace& log, const TimeWindow& window, double period_s,
                               std::string_view what) {
-  WindowedTrace out;
-  if (window.is_whole_log()) {
-    ResampledTrace r = resample(log, period_s);
-    out.trace = std::move(r.trace);
-    out.method = r.method;
-    out.rows = log.size();
-    out.first_row_s = log.time_s.front();
-    out.last_row_s = log.time_s.back();
-    return out;
-  }
-  const Trace cut = cut_to_window(log, window, period_s, what);
-  ResampledTrace r = resample(cut, period_s);
-  out.trace = std::move(r.trace);
-  out.method = r.method;
-  out.rows = cut.size();
-  out.first_row_s = cut.time_s.front();
-  out.last_row_s = cut.time_s.back();
+  if (window.is_whole_log()) return resampled_rows(log, period_s);
+  WindowedTrace out = resampled_rows(cut_to_window(log, window, period_s, what), period_s);
   out.whole_log = resample(log, period_s).trace;
   return out;
 }
