@@ -42,21 +42,11 @@
 
 namespace sideslip::fusion {
 
-// Named state indices.
-inline constexpr int kVx = 0;
-inline constexpr int kVy = 1;
-inline constexpr int kAyBias = 2;
-inline constexpr int kAyScale = 3;
-inline constexpr int kFriction = 4;
-inline constexpr int kCorneringScale = 5;
-inline constexpr int kRoadGravity = 6;
-inline constexpr int kStateSize = 7;
+// Named state indices (int: Eigen's sizes and indices), kStateSize the count.
+enum StateIndex : int { kVx, kVy, kAyBias, kAyScale, kFriction, kCorneringScale, kRoadGravity, kStateSize };
 
-// Named indices of the input noise w.
-inline constexpr int kYawRateNoise = 0;
-inline constexpr int kAxNoise = 1;
-inline constexpr int kAyNoise = 2;
-inline constexpr int kInputNoiseSize = 3;
+// Named indices of the input noise w, kInputNoiseSize the count.
+enum InputNoiseIndex : int { kYawRateNoise, kAxNoise, kAyNoise, kInputNoiseSize };
 
 using State = Eigen::Matrix<double, kStateSize, 1>;
 using Covariance = Eigen::Matrix<double, kStateSize, kStateSize>;
