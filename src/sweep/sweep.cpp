@@ -58,13 +58,12 @@ std::string truth_key(const SweepConfig& config, const Scenario& s) {
   const SweepCase& c = config.cases[s.case_index];
   nlohmann::json key = {{"vehicle", s.run.vehicle_path},
                         {"period_s", s.run.estimators.period_s},
-                        {"window", time_window_to_json(s.run.window)},
-                        {"input", run_config_to_json(s.run).at("input")}};
-  // A log's truth depends on how it is read: its column map and input limits.
+                        {"window", time_window_to_json(s.run.window)}};
+  // A log's truth depends on how it is read: its column map and the whole "input" block as the run config
+  // writes it (a key added to the block is in the key with it). A simulation reads no log: neither.
   const auto log_reading = [&] {
     key["columns"] = column_map_to_json(s.run.columns);
-    key["input"] = {s.run.input.max_log_bytes, s.run.input.max_time_gap_samples, s.run.input.accept_time_gaps,
-                    s.run.input.consistency == InputLimits::Consistency::kStrict};
+    key["input"] = run_config_to_json(s.run).at("input");
   };
   if (s.simulation) {
     const SimulatedCase& sim = *s.simulation;

@@ -3,7 +3,13 @@
 // generated in memory by the simulator agrees with the committed file made by `sideslip simulate`.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/error.hpp"
@@ -18,6 +24,7 @@
 #include "sideslip/signals/resample.hpp"
 #include "sideslip/sweep/seed_statistics.hpp"
 #include "sideslip/sweep/sweep.hpp"
+#include "support/cli_runner.hpp"
 #include "sweep_test_support.hpp"
 
 namespace sideslip {
@@ -218,6 +225,62 @@ TEST(SweepRun, ASimulatedCaseAgreesWithTheCommittedFileOfTheSameScenario) {
     }
     EXPECT_EQ(r.scenarios[1].steps, r.scenarios[0].steps);
     EXPECT_NEAR(r.scenarios[1].peak_abs_beta_deg, r.scenarios[0].peak_abs_beta_deg, 1e-3);
+  });
+}
+
+// The committed DLC log with a 1 s hole after row 500 (shift_after: every later time + 1 s), and with its
+// Ay column zeroed (zero_ay: a log whose ay contradicts r·vx, a consistency finding).
+std::string edited_dlc_log(bool hole, bool zero_ay) {
+  std::istringstream in(slurp("data/maneuvers/dlc_high_mu.csv"));
+  std::string out, line;
+  std::getline(in, line);
+  out += line + "\n";
+  for (int row = 0; std::getline(in, line); ++row) {
+    std::vector<std::string> cells;
+    std::istringstream cells_in(line);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    if (hole && row > 500) cells[0] = fmt::format(" {:.3f}", std::stod(cells[0]) + 1.0);
+    if (zero_ay) cells[6] = " 0.000000";  // Ay
+    out += fmt::format("{}\n", fmt::join(cells, ","));
+  }
+  return out;
+}
+
+// Every key of the run's "input" block decides how a log is read, so two cases of one file that differ
+// in one of them only are two truths: the second case does not get the first one's reading. Each pair's
+// first case reads the log, its second refuses it; with a shared truth the sweep would pass.
+TEST(SweepRun, EachKeyOfTheInputBlockIsPartOfALogsTruth) {
+  const testing::ScratchDir scratch(testing::current_test_dir_name("sweep"));
+  in_source_dir([&] {
+    const std::string clean = (scratch / "clean.csv").string(), holed = (scratch / "hole.csv").string(),
+                      contradicting = (scratch / "zero_ay.csv").string();
+    write_file(clean, edited_dlc_log(false, false));
+    write_file(holed, edited_dlc_log(true, false));
+    write_file(contradicting, edited_dlc_log(false, true));
+    struct Pair {
+      std::string file;
+      json reads, refuses;
+      std::string refusal;
+    };
+    const Pair pairs[] = {
+        {holed, {{"time_gaps", "accept"}}, {{"time_gaps", "error"}}, "hole in the time column"},
+        {holed, {{"max_time_gap_samples", 1000}}, {{"max_time_gap_samples", 5}}, "hole in the time column"},
+        {clean, {{"max_log_mib", 16}}, {{"max_log_mib", 0.01}}, "file too large"},
+        {contradicting, {{"consistency", "warn"}}, {{"consistency", "strict"}}, "ay against r·vx"},
+    };
+    for (const Pair& p : pairs) {
+      SCOPED_TRACE(p.refuses.dump());
+      const json cases = {{{"name", "reads"}, {"file", p.file}, {"run", {{"input", p.reads}}}},
+                          {{"name", "refuses"}, {"file", p.file}, {"run", {{"input", p.refuses}}}}};
+      const json alone = {{{"name", "reads"}, {"file", p.file}, {"run", {{"input", p.reads}}}}};
+      EXPECT_NO_THROW(run_sweep(sweep_config_from_json({{"cases", alone}}, "input.json"), {}));
+      try {
+        run_sweep(sweep_config_from_json({{"cases", cases}}, "input.json"), {});
+        ADD_FAILURE() << "the second case was not read with its own input block";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(p.refusal), std::string::npos) << e.what();
+      }
+    }
   });
 }
 
