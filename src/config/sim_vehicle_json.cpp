@@ -62,11 +62,9 @@ constexpr PhysicalKey<TireParams> kTireKeys[] = {
     {"nominal_load_n", &TireParams::nominal_load_n, {100.0, 2.0e5, "N"}},
     {"friction_load_sensitivity", &TireParams::friction_load_sensitivity, {-1.0, 1.0, ""}},
 };
-// Optional tire keys. c2, the load of the largest cornering stiffness: beyond a tire's rated load (a
-// small car tire ≈ 4 kN, a truck's ≈ 40 kN), within the range of Fz0.
+// Optional tire keys (c2: kPeakLoadRange, sim_vehicle_json.hpp).
 constexpr PhysicalRange kStiffnessFrictionExponentRange{sim::kStiffnessFrictionExponentBounds.min,
                                                         sim::kStiffnessFrictionExponentBounds.max, ""};
-constexpr PhysicalRange kPeakLoadRange{100.0, 2.0e5, "N"};
 // At the wheels: a 1 kW quadricycle to a 10 MW mining haul truck; torques up to 1 MN m (a truck
 // in its lowest gear is ≈ 100 kN m).
 constexpr PhysicalKey<V> kDrivetrainKeys[] = {

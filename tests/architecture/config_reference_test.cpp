@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -15,15 +16,19 @@
 #include <vector>
 
 #include "architecture/repository_files.hpp"
+#include "sideslip/config/physical_range.hpp"
 #include "sideslip/config/replay_case_settings_table.hpp"
 #include "sideslip/config/run_config_json.hpp"
 #include "sideslip/config/setting_table_json.hpp"
+#include "sideslip/config/sim_vehicle_json.hpp"
 #include "sideslip/config/sweep_config.hpp"
+#include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/estimators/estimator_settings_table.hpp"
 #include "sideslip/estimators/fusion_settings_table.hpp"
 #include "sideslip/eval/calibration_settings_table.hpp"
 #include "sideslip/formats/input_settings_table.hpp"
 #include "sideslip/sensors/sensor_settings_table.hpp"
+#include "sideslip/sim/simulation_bounds.hpp"
 
 namespace sideslip::architecture {
 namespace {
@@ -149,11 +154,70 @@ RunConfig config_printing_every_table_key() {
   return c;
 }
 
+// A bound as the vehicle pages write it: "−5", "0.001", "200 000" above 10⁴, "10⁸" and "2·10⁶" from 10⁶.
+std::string bound_text(double v) {
+  if (v < 0) return "−" + bound_text(-v);
+  const auto exponent = static_cast<int>(std::floor(std::log10(v > 0 ? v : 1.0)));
+  const double mantissa = v / std::pow(10.0, exponent);
+  if (exponent >= 6 && mantissa == std::round(mantissa)) {
+    constexpr const char* kSuperscript[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    std::string power = "10";
+    for (const char digit : std::to_string(exponent)) power += kSuperscript[digit - '0'];
+    return mantissa == 1.0 ? power : fmt::format("{}·{}", mantissa, power);
+  }
+  std::string digits = fmt::format("{}", v);
+  if (v >= 1e4 && v == std::round(v))
+    for (auto at = static_cast<std::ptrdiff_t>(digits.size()) - 3; at > 0; at -= 3)
+      digits.insert(static_cast<std::size_t>(at), " ");
+  return digits;
+}
+
+std::string range_row(const std::string& key, const PhysicalRange& range, std::string_view note = "") {
+  return fmt::format("| `{}` | {} … {}{} | {} |\n", key, bound_text(range.min), bound_text(range.max), note,
+                     range.unit.empty() ? "—" : range.unit);
+}
+
+template <typename S>
+void add_range_rows(std::string& out, const std::string& prefix, std::span<const PhysicalKey<S>> keys) {
+  for (const PhysicalKey<S>& k : keys) out += range_row(prefix + std::string(k.key), k.range);
+}
+
+// The vehicle file's number keys and their physical ranges: the readers' tables (PhysicalKey,
+// config/physical_range.hpp) and the optional tire keys' ranges.
+std::string vehicle_ranges_markdown() {
+  std::string out =
+      "## Vehicle file ranges\n\n"
+      "The physically possible span of each number of a vehicle file ([config.md](config.md#vehicle-files)), a "
+      "50 kg\nmicrocar to a 100 t road train: a value outside is an error naming the key. From the readers' "
+      "tables\n(`src/config/vehicle_json.cpp`, the top level; `src/config/sim_vehicle_json.cpp`, the "
+      "`simulation` section, where\neach bound's reason is given). The checks across keys (the sprung mass, "
+      "the Magic Formula shape and\ncurvature factors, the body standing on its springs) are in\n"
+      "[configs/vehicles/README.md](../configs/vehicles/README.md#simulation).\n\n"
+      "| key | range | unit |\n|---|---|---|\n";
+  add_range_rows<VehicleParams>(out, "", vehicle_physical_keys());
+  const sim::SimVehiclePhysicalKeys keys = sim::sim_vehicle_physical_keys();
+  add_range_rows<sim::SimVehicle>(out, "simulation.", keys.body);
+  add_range_rows<sim::SimVehicle>(out, "simulation.suspension.", keys.suspension);
+  add_range_rows<sim::TireParams>(out, "simulation.tire.", keys.tire);
+  const PhysicalRange exponent{sim::kStiffnessFrictionExponentBounds.min, sim::kStiffnessFrictionExponentBounds.max,
+                               ""};
+  out += range_row("simulation.tire.stiffness_friction_exponent", exponent, " (optional)");
+  out += fmt::format("| `simulation.tire.reference_friction` | {} (optional) | — |\n",
+                     sim::kFrictionBounds.text());
+  out += range_row("simulation.tire.cornering_stiffness_peak_load_n", sim::kPeakLoadRange, " (optional)");
+  for (const char* axle : {"front", "rear"})
+    out += range_row(fmt::format("simulation.tire.axle_cornering_stiffness_{}_n_per_rad", axle),
+                     kAxleCorneringStiffnessRange, " (optional)");
+  add_range_rows<sim::SimVehicle>(out, "simulation.drivetrain.", keys.drivetrain);
+  add_range_rows<sim::SimVehicle>(out, "simulation.resistance.", keys.resistance);
+  return out;
+}
+
 std::string config_reference_markdown() {
   std::string page = fmt::format(
       "# Config reference\n\n"
       "The keys of the run config's settings blocks and of a sweep case's `replay` block "
-      "([config.md](config.md)\nhas the rest), generated from\n"
+      "([config.md](config.md)\nhas the rest), and the ranges of a vehicle file's numbers, generated from\n"
       "the settings tables (`include/sideslip/setting_table.hpp`, one table per settings struct, e.g.\n"
       "`src/estimators/fusion_settings_table.cpp`). The same tables read and write the config and check the\n"
       "values, so this page cannot disagree with the tool: `tests/architecture/config_reference_test.cpp`\n"
@@ -168,7 +232,7 @@ std::string config_reference_markdown() {
         page += section_markdown(section, about, table, defaults);
         page += "\n";
       });
-  page.pop_back();  // one newline at the end
+  page += vehicle_ranges_markdown();
   return page;
 }
 
@@ -254,6 +318,26 @@ TEST(ConfigReference, TheConfigPageListsNoKeyOfAGeneratedSection) {
       }
     }
   });
+}
+
+// One source: the vehicle pages link to the generated ranges instead of writing them again (a row of the
+// generated section's "MIN … MAX" on a line that names its key).
+TEST(ConfigReference, TheVehiclePagesWriteNoRangeOfTheGeneratedSection) {
+  for (const char* page : {"docs/config.md", "configs/vehicles/README.md"}) {
+    const std::string text = read_text(kRoot / page);
+    EXPECT_NE(text.find("config_reference.md#vehicle-file-ranges"), std::string::npos) << page;
+    for (const std::string& row : split_lines(vehicle_ranges_markdown())) {
+      if (!row.starts_with("| `")) continue;
+      const std::string key = row.substr(3, row.find('`', 3) - 3);
+      const std::string leaf = key.substr(key.rfind('.') + 1);
+      const std::size_t from = row.find(" | ") + 3;
+      std::string range = row.substr(from, row.find(" | ", from) - from);
+      range = range.substr(0, range.find(" (optional)"));
+      for (const std::string& line : split_lines(text))
+        if (line.find(leaf) != std::string::npos && line.find(range) != std::string::npos)
+          ADD_FAILURE() << page << " writes the range of " << key << " (" << range << ") by hand: " << line;
+    }
+  }
 }
 
 }  // namespace

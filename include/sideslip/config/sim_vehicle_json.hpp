@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 
+#include "sideslip/config/physical_range.hpp"
 #include "sideslip/config/vehicle_json.hpp"
 #include "sideslip/sim/sim_vehicle.hpp"
 
@@ -23,5 +24,8 @@ struct SimVehiclePhysicalKeys {
   std::span<const PhysicalKey<SimVehicle>> resistance;
 };
 SimVehiclePhysicalKeys sim_vehicle_physical_keys();
+// The optional tire.cornering_stiffness_peak_load_n, c2, the load of the largest cornering stiffness:
+// beyond a tire's rated load (a small car tire ≈ 4 kN, a truck's ≈ 40 kN), within the range of Fz0.
+inline constexpr PhysicalRange kPeakLoadRange{100.0, 2.0e5, "N"};
 
 }  // namespace sideslip::sim
