@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "sideslip/enum_names.hpp"
 #include "sideslip/error.hpp"
@@ -36,11 +37,20 @@ double wheel_speed_mps(const Trace& t, std::size_t w, std::size_t k, double whee
   return t.wheel_speed_mps[w][k];
 }
 
-// Adds bias + σ·N(0,1) from its own stream to every sample of one signal.
+// The σ stream `id` draws with in `s`: its member in kNoiseStreamSigmas, the one list of them.
+double sigma_of(const SensorSettings& s, NoiseStream id) {
+  for (const auto& [stream, sigma] : kNoiseStreamSigmas)
+    if (stream == id) return s.*sigma;
+  throw std::logic_error(fmt::format("noise stream {} is not in kNoiseStreamSigmas", static_cast<std::uint64_t>(id)));
+}
+
+// Adds bias + σ·N(0,1) from its own stream to every sample of one signal (σ: sigma_of(s, id)).
 class NoisyChannel {
  public:
-  NoisyChannel(double noise, double bias, std::uint64_t seed, std::uint64_t run, NoiseStream id)
-      : noise_(noise), bias_(bias), rng_(derive_stream_seed(seed, run, static_cast<std::uint64_t>(id))) {}
+  NoisyChannel(const SensorSettings& s, NoiseStream id, double bias, std::uint64_t seed, std::uint64_t run)
+      : noise_(sigma_of(s, id)),
+        bias_(bias),
+        rng_(derive_stream_seed(seed, run, static_cast<std::uint64_t>(id))) {}
   double operator()(double truth) { return truth + bias_ + (noise_ > 0.0 ? noise_ * rng_.normal() : 0.0); }
 
  private:
@@ -49,11 +59,11 @@ class NoisyChannel {
 };
 
 // A random walk d_k = d_{k−1} + σ √(t_k − t_{k−1}) n_k from d_0 = 0 (a Wiener process sampled at t_k:
-// Var d_k = σ² (t_k − t_0)), from its own stream.
+// Var d_k = σ² (t_k − t_0)), from its own stream (σ: sigma_of(s, id)).
 class DriftChannel {
  public:
-  DriftChannel(double sigma_sqrt_s, std::uint64_t seed, std::uint64_t run, NoiseStream id)
-      : sigma_(sigma_sqrt_s), rng_(derive_stream_seed(seed, run, static_cast<std::uint64_t>(id))) {}
+  DriftChannel(const SensorSettings& s, NoiseStream id, std::uint64_t seed, std::uint64_t run)
+      : sigma_(sigma_of(s, id)), rng_(derive_stream_seed(seed, run, static_cast<std::uint64_t>(id))) {}
   bool active() const { return sigma_ > 0.0; }
   double operator()(double time_s) {
     if (started_) drift_ += sigma_ * std::sqrt(std::max(0.0, time_s - last_time_s_)) * rng_.normal();
@@ -162,12 +172,13 @@ std::vector<Measurement> make_measurements(const Trace& truth, const SensorSetti
   }
 
   // Sample instants t_k + j_k of the logger clock (clamped to the trace).
-  const bool jitter = s.sample_time_jitter_s > 0.0;
+  const double jitter_s = sigma_of(s, NoiseStream::kSampleTimeJitter);
+  const bool jitter = jitter_s > 0.0;
   std::vector<double> instants_s = truth.time_s;
   if (jitter && n > 0) {
     Rng rng(derive_stream_seed(seed, run_index, static_cast<std::uint64_t>(NoiseStream::kSampleTimeJitter)));
     for (double& t : instants_s)
-      t = std::clamp(t + s.sample_time_jitter_s * rng.normal(), truth.time_s.front(), truth.time_s.back());
+      t = std::clamp(t + jitter_s * rng.normal(), truth.time_s.front(), truth.time_s.back());
   }
   const auto timed = [&](const std::vector<double>& series, double latency_s) {
     return read_in_time(truth.time_s, series, instants_s, jitter, latency_s);
@@ -178,17 +189,16 @@ std::vector<Measurement> make_measurements(const Trace& truth, const SensorSetti
   const std::vector<double> steer_in = timed(truth.steer_rad, s.steer_latency_s);
   const std::vector<double> speed_in = timed(speed_truth, s.speed_latency_s);
 
-  NoisyChannel yaw_rate(s.yaw_rate_noise_rad_s, s.yaw_rate_bias_rad_s, seed, run_index,
-                        NoiseStream::kYawRate);
-  NoisyChannel ax(s.ax_noise_mps2, s.ax_bias_mps2, seed, run_index, NoiseStream::kAx);
-  NoisyChannel ay(s.ay_noise_mps2, s.ay_bias_mps2, seed, run_index, NoiseStream::kAy);
-  NoisyChannel steer(s.steer_noise_rad, s.steer_bias_rad, seed, run_index, NoiseStream::kSteer);
-  NoisyChannel speed(s.speed_noise_mps, s.speed_bias_mps, seed, run_index, NoiseStream::kSpeed);
-  DriftChannel yaw_rate_drift(s.yaw_rate_drift_rad_s_sqrt_s, seed, run_index, NoiseStream::kYawRateDrift);
-  DriftChannel ax_drift(s.ax_drift_mps2_sqrt_s, seed, run_index, NoiseStream::kAxDrift);
-  DriftChannel ay_drift(s.ay_drift_mps2_sqrt_s, seed, run_index, NoiseStream::kAyDrift);
-  DriftChannel steer_drift(s.steer_drift_rad_sqrt_s, seed, run_index, NoiseStream::kSteerDrift);
-  DriftChannel speed_drift(s.speed_drift_mps_sqrt_s, seed, run_index, NoiseStream::kSpeedDrift);
+  NoisyChannel yaw_rate(s, NoiseStream::kYawRate, s.yaw_rate_bias_rad_s, seed, run_index);
+  NoisyChannel ax(s, NoiseStream::kAx, s.ax_bias_mps2, seed, run_index);
+  NoisyChannel ay(s, NoiseStream::kAy, s.ay_bias_mps2, seed, run_index);
+  NoisyChannel steer(s, NoiseStream::kSteer, s.steer_bias_rad, seed, run_index);
+  NoisyChannel speed(s, NoiseStream::kSpeed, s.speed_bias_mps, seed, run_index);
+  DriftChannel yaw_rate_drift(s, NoiseStream::kYawRateDrift, seed, run_index);
+  DriftChannel ax_drift(s, NoiseStream::kAxDrift, seed, run_index);
+  DriftChannel ay_drift(s, NoiseStream::kAyDrift, seed, run_index);
+  DriftChannel steer_drift(s, NoiseStream::kSteerDrift, seed, run_index);
+  DriftChannel speed_drift(s, NoiseStream::kSpeedDrift, seed, run_index);
   // reading = Q(truth + bias + σ n [+ drift]); the drift is added only when on, so that the paper's
   // numbers stay bit for bit.
   const auto read = [](NoisyChannel& channel, DriftChannel& drift, double truth_value, double time_s,
