@@ -15,14 +15,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using sideslip::testing::kSourceDir;
 using sideslip::testing::Outcome;
 using sideslip::testing::slurp;
 
 // `sideslip ARGS` from the repository root (the docs' commands are written for it).
-class RunBeyond : public sideslip::testing::CliTest {
+class RunBeyond : public sideslip::testing::SourceDirCliTest {
  protected:
-  RunBeyond() : CliTest("beyond", kSourceDir) {}
+  RunBeyond() : SourceDirCliTest("beyond") {}
 };
 
 TEST_F(RunBeyond, EstimatorsFlagChoosesAndOrdersTheEstimatorsOverTheConfig) {

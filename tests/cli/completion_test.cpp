@@ -18,9 +18,9 @@ using sideslip::testing::slurp;
 
 const std::string kScript = kSourceDir + "/scripts/sideslip-completion.bash";
 
-class Completion : public sideslip::testing::CliTest {
+class Completion : public sideslip::testing::SourceDirCliTest {
  protected:
-  Completion() : CliTest("cli", kSourceDir) {}
+  Completion() : SourceDirCliTest("cli") {}
 
   // The completions bash offers for the command line `words` with the cursor on the last word.
   std::set<std::string> complete(const std::vector<std::string>& words) const {

@@ -32,9 +32,9 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-class EstimateOnlyRun : public CliTest {
+class EstimateOnlyRun : public SourceDirCliTest {
  protected:
-  EstimateOnlyRun() : CliTest("cli", kSourceDir) {}
+  EstimateOnlyRun() : SourceDirCliTest("cli") {}
 
   // configs/examples/vbo.json with the reference disabled (and `patch` merged on top).
   std::string config_without_reference(const nlohmann::json& patch = nlohmann::json::object()) const {

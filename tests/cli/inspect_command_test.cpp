@@ -53,10 +53,10 @@ std::string dlc_twin(const Twin& twin) {
   return sideslip::format_maneuver_csv(out);
 }
 
-class InspectCommand : public sideslip::testing::CliTest {
+class InspectCommand : public sideslip::testing::SourceDirCliTest {
  protected:
   // From the source tree, where the default vehicle file (configs/vehicles/big_suv.json) is.
-  InspectCommand() : CliTest("cli", kSourceDir) {}
+  InspectCommand() : SourceDirCliTest("cli") {}
 
   nlohmann::json inspect_json(const std::string& file, const std::string& extra = "") const {
     const Outcome o = sideslip("inspect '" + file + "' --format json " + extra);

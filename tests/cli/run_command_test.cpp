@@ -40,6 +40,10 @@ class RunCommand : public sideslip::testing::CliTest {
     EXPECT_NE(o.err.find(location), std::string::npos) << "expected '" << location << "' in: " << o.err;
     EXPECT_TRUE(o.out.empty()) << o.out;
   }
+  // `run FILE` on the Big SUV: a bad file exits 2 and the message names `location`.
+  void expect_bad_file(const std::string& file, const std::string& location) const {
+    expect_bad_input("run '" + file + "' --vehicle '" + kBigSuvFile + "'", location);
+  }
 };
 
 const std::string kHeader = "Time, Vx, Vy, AVz, Ax, Ay, Steer_L1, Steer_R1\n";
@@ -154,45 +158,43 @@ TEST_F(RunCommand, CsvFormatAndTraceFile) {
 TEST_F(RunCommand, BadInputMissingRequiredColumn) {
   const std::string f =
       write("m.csv", "Time, Vx, Vy, Ax, Ay, Steer_SW\n0, 80, 0, 0, 0, 0\n0.1, 80, 0, 0, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ": missing required column 'AVz'");
+  expect_bad_file(f, f + ": missing required column 'AVz'");
 }
 
 TEST_F(RunCommand, BadInputNonNumericCell) {
   const std::string f = write("n.csv", kHeader + kRow0 + "0.04, 80, 0, x1, 0, 0, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'",
-                   f + ":3:14: not a number: 'x1' (column 'AVz')");
+  expect_bad_file(f, f + ":3:14: not a number: 'x1' (column 'AVz')");
 }
 
 TEST_F(RunCommand, BadInputRaggedRow) {
   const std::string f = write("r.csv", kHeader + kRow0 + "0.04, 80, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ":3: ragged row");
+  expect_bad_file(f, f + ":3: ragged row");
 }
 
 TEST_F(RunCommand, BadInputNanOrInf) {
   const std::string f = write("f.csv", kHeader + kRow0 + "0.04, 80, 0, 0, 0, inf, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ":3:20: not a finite number: 'inf'");
+  expect_bad_file(f, f + ":3:20: not a finite number: 'inf'");
 }
 
 TEST_F(RunCommand, BadInputTimeNotIncreasing) {
   const std::string f =
       write("t.csv", kHeader + kRow0 + "0.04, 80, 0, 0, 0, 0, 0, 0\n0.02, 80, 0, 0, 0, 0, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ":4: time not strictly increasing");
+  expect_bad_file(f, f + ":4: time not strictly increasing");
 }
 
 TEST_F(RunCommand, BadInputEmptyFile) {
   const std::string f = write("e.csv", "");
-  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ": empty file");
+  expect_bad_file(f, f + ": empty file");
 }
 
 TEST_F(RunCommand, BadInputHeaderOnly) {
   const std::string f = write("h.csv", kHeader);
-  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'", f + ":1: header only");
+  expect_bad_file(f, f + ":1: header only");
 }
 
 TEST_F(RunCommand, BadInputShorterThanOneStep) {
   const std::string f = write("s.csv", kHeader + kRow0 + "0.025, 80, 0, 0, 0, 0, 0, 0\n");
-  expect_bad_input("run '" + f + "' --vehicle '" + kBigSuvFile + "'",
-                   f + ": the maneuver lasts 0.025 s (2 rows), shorter than one estimator step");
+  expect_bad_file(f, f + ": the maneuver lasts 0.025 s (2 rows), shorter than one estimator step");
 }
 
 TEST_F(RunCommand, BadInputUnknownUnitInColumnMap) {

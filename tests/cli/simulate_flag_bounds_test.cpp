@@ -16,12 +16,11 @@
 namespace {
 
 using sideslip::SettingBounds;
-using sideslip::testing::kSourceDir;
 using sideslip::testing::Outcome;
 
-class SimulateFlagBounds : public sideslip::testing::CliTest {
+class SimulateFlagBounds : public sideslip::testing::SourceDirCliTest {
  protected:
-  SimulateFlagBounds() : CliTest("cli", kSourceDir) {}
+  SimulateFlagBounds() : SourceDirCliTest("cli") {}
 
   // `args` with `flag` just below the lower and just above the upper end exits 2 with the reason.
   void expect_refused_past_the_ends(const std::string& args, const std::string& flag,

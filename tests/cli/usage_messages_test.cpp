@@ -19,9 +19,9 @@ using sideslip::testing::Outcome;
 
 const std::string kCsv = kSourceDir + "/tests/data/bicycle_sine_0p025.csv";
 
-class UsageMessages : public sideslip::testing::CliTest {
+class UsageMessages : public sideslip::testing::SourceDirCliTest {
  protected:
-  UsageMessages() : CliTest("cli", kSourceDir) {}
+  UsageMessages() : SourceDirCliTest("cli") {}
 
   // A usage error: exit 2, nothing on stdout, exactly one line on stderr, equal to `message`.
   void expect_usage_error(const std::string& args, const std::string& message) const {

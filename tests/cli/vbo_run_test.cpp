@@ -14,9 +14,9 @@ namespace sideslip::testing {
 namespace {
 
 
-class VboRun : public CliTest {
+class VboRun : public SourceDirCliTest {
  protected:
-  VboRun() : CliTest("cli", kSourceDir) {}
+  VboRun() : SourceDirCliTest("cli") {}
 };
 
 TEST_F(VboRun, VboAndItsCsvTwinGiveByteIdenticalResults) {

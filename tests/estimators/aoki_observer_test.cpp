@@ -142,11 +142,7 @@ TEST(AokiObserver, StepMatchesTheForwardRectangularRuleOfTheReferenceMatrices) {
 TEST(AokiObserver, HoldsItsEstimateBelowTheMinimumSpeed) {
   EstimatorSettings s;
   AokiObserver observer(test::big_suv(), s);
-  Measurement m;
-  m.speed_mps = 20.0;
-  m.ay_mps2 = 2.0;
-  m.yaw_rate_rad_s = 0.1;
-  m.steer_rad = 0.02;
+  Measurement m{.yaw_rate_rad_s = 0.1, .ay_mps2 = 2.0, .steer_rad = 0.02, .speed_mps = 20.0};
   observer.reset(m);
   for (int k = 0; k < 10; ++k) observer.step(m);
   const Estimate moving = observer.step(m);

@@ -2,6 +2,9 @@
 // Shared fixtures of the estimator tests: the paper's vehicle and trajectories that are exactly
 // consistent with the estimators' discrete models (so that the only error left is the estimator's).
 #include "support/big_suv_params.hpp"
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -57,6 +60,26 @@ inline KinematicTruth circle_then_sinusoid(double period_s, double circle_s, dou
   auto r = [circle_s](double t) { return t < circle_s ? 0.5 : 0.5 + 0.2 * std::sin(0.5 * (t - circle_s)); };
   auto steer = [](double) { return 0.03; };
   return consistent_kinematic_trajectory(vx, vy, r, steer, period_s, static_cast<int>(total_s / period_s));
+}
+
+// `estimator` run over `truth` from its first measurement converges: |β̂ − β| at the first step is above
+// `first_error_above` (it had something to converge from) and from `late_from_s` on below
+// `late_error_below`. `check` sees every estimate first (a fatal failure in it ends the run).
+template <typename E>
+void expect_converges(E& estimator, const KinematicTruth& truth, double late_from_s, double first_error_above,
+                      double late_error_below, const std::function<void(const Estimate&)>& check) {
+  estimator.reset(truth.measurements.front());
+  double first_error = 0.0, max_late_error = 0.0;
+  for (std::size_t k = 0; k < truth.measurements.size(); ++k) {
+    const Estimate e = estimator.step(truth.measurements[k]);
+    check(e);
+    if (::testing::Test::HasFatalFailure()) return;
+    const double error = std::abs(e.beta_rad - truth.beta_rad[k]);
+    if (k == 0) first_error = error;
+    if (truth.measurements[k].time_s >= late_from_s) max_late_error = std::max(max_late_error, error);
+  }
+  EXPECT_GT(first_error, first_error_above);
+  EXPECT_LT(max_late_error, late_error_below);
 }
 
 // Aoki's observer on a trajectory of its own linear model: the forward-rectangular bicycle model

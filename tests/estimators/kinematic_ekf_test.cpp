@@ -99,11 +99,7 @@ TEST(KinematicEkf, CovarianceConvergesToTheRiccatiFixedPoint) {
 TEST(KinematicEkf, OneStepRecomputedByHand) {
   EstimatorSettings s;
   KinematicEkf ekf(test::big_suv(), s);
-  Measurement m0;
-  m0.speed_mps = 15.0;
-  m0.yaw_rate_rad_s = 0.2;
-  m0.ax_mps2 = 0.3;
-  m0.ay_mps2 = 3.1;
+  const Measurement m0{.yaw_rate_rad_s = 0.2, .ax_mps2 = 0.3, .ay_mps2 = 3.1, .speed_mps = 15.0};
   ekf.reset(m0);
   const Estimate e0 = ekf.step(m0);
   Measurement m1 = m0;
@@ -149,21 +145,15 @@ TEST(KinematicEkf, ConvergesOnAnExactlyConsistentTrajectory) {
     s.ekf.form = form;
     const test::KinematicTruth truth = test::circle_then_sinusoid(s.period_s, 60.0, 90.0);
     KinematicEkf ekf(test::big_suv(), s);
-    ekf.reset(truth.measurements.front());
-    double max_late_error = 0.0, first_error = 0.0;
-    for (std::size_t k = 0; k < truth.measurements.size(); ++k) {
-      const Estimate e = ekf.step(truth.measurements[k]);
+    SCOPED_TRACE(::testing::Message() << "form " << static_cast<int>(form));
+    test::expect_converges(ekf, truth, 60.0, 0.02, 1e-6, [](const Estimate& e) {
       ASSERT_FALSE(e.gates.gated());
-      const double error = std::abs(e.beta_rad - truth.beta_rad[k]);
-      if (k == 0) first_error = error;
-      if (truth.measurements[k].time_s >= 60.0) max_late_error = std::max(max_late_error, error);
       // P stays symmetric positive definite.
       const Eigen::Matrix2d p = covariance_of(e);
       ASSERT_GT(p(kVx, kVx), 0.0);
       ASSERT_GT(p.determinant(), 0.0);
-    }
-    EXPECT_GT(first_error, 0.02);
-    EXPECT_LT(max_late_error, 1e-6) << "form " << static_cast<int>(form);
+    });
+    ASSERT_FALSE(::testing::Test::HasFatalFailure());
   }
 }
 
@@ -171,12 +161,12 @@ TEST(KinematicEkf, GatedStepSkipsTheUpdateAndIntegratesTheFallback) {
   EstimatorSettings s;
   const VehicleParams v = test::big_suv();
   KinematicEkf ekf(v, s);
-  Measurement m;
-  m.speed_mps = 20.0;
-  m.yaw_rate_rad_s = -0.5 * s.yaw_rate_threshold_rad_s;
-  m.ax_mps2 = 0.2;
-  m.ay_mps2 = 4.0;  // ignored by the fallback
-  m.steer_rad = 0.01;
+  // ay is ignored by the fallback.
+  Measurement m{.yaw_rate_rad_s = -0.5 * s.yaw_rate_threshold_rad_s,
+                .ax_mps2 = 0.2,
+                .ay_mps2 = 4.0,
+                .steer_rad = 0.01,
+                .speed_mps = 20.0};
   ekf.reset(m);
   const Estimate e0 = ekf.step(m);
   m.speed_mps = 21.0;  // an innovation the gated filter must ignore

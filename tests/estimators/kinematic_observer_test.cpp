@@ -43,29 +43,21 @@ TEST(KinematicObserver, ConvergesOnAnExactlyConsistentTrajectory) {
   EstimatorSettings s;
   const test::KinematicTruth truth = test::circle_then_sinusoid(s.period_s, 60.0, 90.0);
   KinematicObserver observer(test::big_suv(), s);
-  observer.reset(truth.measurements.front());
-  double max_late_error = 0.0, first_error = 0.0;
-  for (std::size_t k = 0; k < truth.measurements.size(); ++k) {
-    const Estimate e = observer.step(truth.measurements[k]);
-    ASSERT_FALSE(e.gates.fallback());
-    const double error = std::abs(e.beta_rad - truth.beta_rad[k]);
-    if (k == 0) first_error = error;
-    if (truth.measurements[k].time_s >= 60.0) max_late_error = std::max(max_late_error, error);
-  }
-  EXPECT_GT(first_error, 0.02);  // the estimate starts at vy = 0 against vy = 0.5 m/s
-  EXPECT_LT(max_late_error, 1e-6);
+  // The estimate starts at vy = 0 against vy = 0.5 m/s: a first error above 0.02 rad.
+  test::expect_converges(observer, truth, 60.0, 0.02, 1e-6,
+                         [](const Estimate& e) { ASSERT_FALSE(e.gates.fallback()); });
 }
 
 TEST(KinematicObserver, UsesThePhysicalFallbackBelowTheYawThreshold) {
   EstimatorSettings s;
   const VehicleParams v = test::big_suv();
   KinematicObserver observer(v, s);
-  Measurement m;
-  m.speed_mps = 20.0;
-  m.yaw_rate_rad_s = 0.5 * s.yaw_rate_threshold_rad_s;
-  m.ay_mps2 = 5.0;  // ignored by the fallback
-  m.ax_mps2 = 0.1;
-  m.steer_rad = 0.01;
+  // ay is ignored by the fallback.
+  Measurement m{.yaw_rate_rad_s = 0.5 * s.yaw_rate_threshold_rad_s,
+                .ax_mps2 = 0.1,
+                .ay_mps2 = 5.0,
+                .steer_rad = 0.01,
+                .speed_mps = 20.0};
   observer.reset(m);
   const Estimate first = observer.step(m);
   const Estimate second = observer.step(m);

@@ -13,27 +13,19 @@
 #include "sideslip/sensors/sensor_model.hpp"
 #include "sideslip/units.hpp"
 #include "support/big_suv_params.hpp"
+#include "support/synthetic_trace.hpp"
 
 namespace sideslip {
 namespace {
 
 // n samples at `step_s` from t = 10 s: straight driving for the first 2 s, then a steady sine steer.
 Trace log_at(double step_s, std::size_t n) {
-  Trace t;
-  t.source = "log.csv";
-  for (std::size_t i = 0; i < n; ++i) {
-    const double time = 10.0 + static_cast<double>(i) * step_s;
+  Trace t = testing::synthetic_trace("log.csv", 10.0, step_s, n, [](double time) {
     const double turn = time < 12.0 ? 0.0 : std::sin(1.3 * (time - 12.0));
-    t.time_s.push_back(time);
-    t.vx_mps.push_back(20.0 + 0.01 * time);
-    t.vy_mps.push_back(0.2 * turn);
-    t.beta_rad.push_back(0.01 * turn);
-    t.yaw_rate_rad_s.push_back(0.15 * turn);
-    t.ax_mps2.push_back(0.01);
-    t.ay_mps2.push_back(3.0 * turn);
-    t.steer_rad.push_back(0.02 * turn);
-    t.wheel_spin_rad_s[kFrontLeft].push_back(55.0 + time);
-  }
+    return testing::RequiredSignals{20.0 + 0.01 * time, 0.2 * turn, 0.01 * turn, 0.15 * turn,
+                                    0.01,                3.0 * turn, 0.02 * turn};
+  });
+  for (const double time : t.time_s) t.wheel_spin_rad_s[kFrontLeft].push_back(55.0 + time);
   return t;
 }
 

@@ -53,9 +53,9 @@ bool is_pdf(const std::string& bytes) {
          bytes.find("%%EOF", bytes.size() > 64 ? bytes.size() - 64 : 0) != std::string::npos;
 }
 
-class PlotScript : public sideslip::testing::CliTest {
+class PlotScript : public sideslip::testing::SourceDirCliTest {
  protected:
-  PlotScript() : CliTest("plot", kSourceDir) {}
+  PlotScript() : SourceDirCliTest("plot") {}
 
   void SetUp() override {
     if (!have_matplotlib())

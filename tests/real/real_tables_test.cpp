@@ -16,9 +16,9 @@ using sideslip::testing::kSourceDir;
 using sideslip::testing::Outcome;
 using sideslip::testing::slurp;
 
-class RealTables : public sideslip::testing::CliTest {
+class RealTables : public sideslip::testing::SourceDirCliTest {
  protected:
-  RealTables() : CliTest("real", kSourceDir) {}
+  RealTables() : SourceDirCliTest("real") {}
 };
 
 nlohmann::json json_file(const std::string& relative) {

@@ -20,9 +20,9 @@ nlohmann::json shipped_json(const std::string& relative) {
   return nlohmann::json::parse(slurp(kSourceDir + "/" + relative));
 }
 
-class RevsReplaySweep : public sideslip::testing::CliTest {
+class RevsReplaySweep : public sideslip::testing::SourceDirCliTest {
  protected:
-  RevsReplaySweep() : CliTest("real", kSourceDir) {}
+  RevsReplaySweep() : SourceDirCliTest("real") {}
 };
 
 // Tune and look on the calibration part only: every window ends at or before the end of configs/real.json's

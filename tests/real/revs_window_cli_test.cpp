@@ -20,9 +20,9 @@ const std::string kLog = "data/real/revs_ferrari250lm_laps1-2.csv";
 const std::string kConfig = "configs/real/revs_ferrari250lm.json";
 const std::string kRun = "run " + kLog + " --config " + kConfig;
 
-class RevsWindow : public sideslip::testing::CliTest {
+class RevsWindow : public sideslip::testing::SourceDirCliTest {
  protected:
-  RevsWindow() : CliTest("real", kSourceDir) {}
+  RevsWindow() : SourceDirCliTest("real") {}
 
   Outcome ok(const std::string& args) const {
     const Outcome o = sideslip(args);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sideslip/error.hpp"
+#include "support/synthetic_trace.hpp"
 
 namespace sideslip {
 namespace {
@@ -12,20 +13,11 @@ namespace {
 // A trace at `step_s` whose signals are affine in time (linear interpolation is exact on them) except
 // steer, a sine (to see that decimation copies samples rather than interpolating).
 Trace affine_trace(double step_s, std::size_t n) {
-  Trace t;
-  t.source = "affine";
-  for (std::size_t i = 0; i < n; ++i) {
-    const double time = 0.5 + static_cast<double>(i) * step_s;
-    t.time_s.push_back(time);
-    t.vx_mps.push_back(20.0 + 0.5 * time);
-    t.vy_mps.push_back(-0.1 * time);
-    t.beta_rad.push_back(0.01 * time);
-    t.yaw_rate_rad_s.push_back(0.2 - 0.03 * time);
-    t.ax_mps2.push_back(0.5);
-    t.ay_mps2.push_back(2.0 * time);
-    t.steer_rad.push_back(std::sin(7.0 * time));
-    t.wheel_spin_rad_s[kRearRight].push_back(50.0 + time);
-  }
+  Trace t = testing::synthetic_trace("affine", 0.5, step_s, n, [](double time) {
+    return testing::RequiredSignals{20.0 + 0.5 * time, -0.1 * time, 0.01 * time,          0.2 - 0.03 * time,
+                                    0.5,               2.0 * time,  std::sin(7.0 * time)};
+  });
+  for (const double time : t.time_s) t.wheel_spin_rad_s[kRearRight].push_back(50.0 + time);
   return t;
 }
 

@@ -172,4 +172,10 @@ class CliTest : public ::testing::Test {
   const fs::path cwd_;
 };
 
+// A CliTest run from the repository root: the shipped configs', data's and docs' paths are relative to it.
+class SourceDirCliTest : public CliTest {
+ protected:
+  explicit SourceDirCliTest(const std::string& area) : CliTest(area, kSourceDir) {}
+};
+
 }  // namespace sideslip::testing

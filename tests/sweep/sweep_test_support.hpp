@@ -16,9 +16,9 @@ using sideslip::testing::slurp;
 using sideslip::testing::write_file;
 
 // `sideslip ARGS` from the repository root (the configs' paths are relative to it).
-class TempDirTest : public sideslip::testing::CliTest {
+class TempDirTest : public sideslip::testing::SourceDirCliTest {
  protected:
-  TempDirTest() : CliTest("sweep", kSourceDir) {}
+  TempDirTest() : SourceDirCliTest("sweep") {}
 };
 
 using sideslip::testing::in_source_dir;

@@ -130,6 +130,15 @@ void expect_finding(const Trace& t, const VehicleParams& v, const std::string& s
   EXPECT_TRUE(found) << "expected '" << signal << "...: " << mistake << "' among:" << all;
 }
 
+// The committed DLC with one signal scaled by `factor` (a unit or sign mistake): the finding about
+// `signal` names `mistake`.
+void expect_finding_when_scaled(std::vector<double> Trace::*scaled, double factor, const std::string& signal,
+                                const std::string& mistake) {
+  Dlc d = dlc();
+  scale(d.trace.*scaled, factor);
+  expect_finding(d.trace, d.vehicle, signal, mistake);
+}
+
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 // The figures are ratios of one signal to kinematics: scaling the subject by c moves its figure by c
@@ -153,10 +162,9 @@ TEST(LogConsistency, FiguresScaleWithTheSignalTheyCompare) {
 }
 
 TEST(LogConsistency, VxInMpsLabelledKmhIsNamed) {
-  Dlc d = dlc();
-  scale(d.trace.vx_mps, 1.0 / 3.6);  // what a km/h units row does to values in m/s
-  expect_finding(d.trace, d.vehicle, "Vx against the wheel speeds",
-                 "Vx looks like m/s labelled km/h: the wheel speeds agree with Vx × 3.6");
+  // 1 / 3.6: what a km/h units row does to values in m/s.
+  expect_finding_when_scaled(&Trace::vx_mps, 1.0 / 3.6, "Vx against the wheel speeds",
+                             "Vx looks like m/s labelled km/h: the wheel speeds agree with Vx × 3.6");
 }
 
 TEST(LogConsistency, WheelSpeedsInMpsLabelledKmhAreNamed) {
@@ -179,9 +187,8 @@ TEST(LogConsistency, AWheelRadiusOffIsNamedWithItsFactor) {
 }
 
 TEST(LogConsistency, YawRateInRadPerSecondLabelledDegPerSecondIsNamed) {
-  Dlc d = dlc();
-  scale(d.trace.yaw_rate_rad_s, 1.0 / kDegPerRad);
-  expect_finding(d.trace, d.vehicle, "ay against r·vx", "the yaw rate looks like rad/s labelled deg/s");
+  expect_finding_when_scaled(&Trace::yaw_rate_rad_s, 1.0 / kDegPerRad, "ay against r·vx",
+                             "the yaw rate looks like rad/s labelled deg/s");
 }
 
 TEST(LogConsistency, AccelerationsInMps2LabelledGAreNamed) {
@@ -203,9 +210,8 @@ TEST(LogConsistency, AccelerationsInMps2LabelledGAreNamed) {
 }
 
 TEST(LogConsistency, SteerInRadReadAsDegIsNamed) {
-  Dlc d = dlc();
-  scale(d.trace.steer_rad, 1.0 / kDegPerRad);
-  expect_finding(d.trace, d.vehicle, "steer against r·L/vx", "the steer looks like rad read as deg");
+  expect_finding_when_scaled(&Trace::steer_rad, 1.0 / kDegPerRad, "steer against r·L/vx",
+                             "the steer looks like rad read as deg");
 }
 
 TEST(LogConsistency, SteeringWheelAngleAsRoadWheelAngleIsNamed) {
@@ -215,9 +221,7 @@ TEST(LogConsistency, SteeringWheelAngleAsRoadWheelAngleIsNamed) {
 }
 
 TEST(LogConsistency, AnAxisConventionFlipIsNamed) {
-  Dlc d = dlc();
-  scale(d.trace.ay_mps2, -1.0);
-  expect_finding(d.trace, d.vehicle, "ay against r·vx", "opposite signs");
+  expect_finding_when_scaled(&Trace::ay_mps2, -1.0, "ay against r·vx", "opposite signs");
 }
 
 TEST(LogConsistency, OneColumnMappedToAxAndAyIsNamed) {
