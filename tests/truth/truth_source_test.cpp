@@ -128,7 +128,10 @@ TEST(TruthSimulation, TheRequestsVehicleReplacesTheRunsAndErrorsNameTheirContext
     r.vehicle = "configs/vehicles/big_suv.json";
     EXPECT_EQ(simulate(r, "no/such/vehicle.json", {}).vehicle_path, r.vehicle);
     r.integration_step_s = 0.002;
-    const SimulationNames sweep{"case 'x'", "simulate.integration_step_s", "simulate.output_step_s", ""};
+    SimulationNames sweep;  // a sweep case's names (the log and patch fields stay empty)
+    sweep.where = "case 'x'";
+    sweep.integration_step = "simulate.integration_step_s";
+    sweep.output_step = "simulate.output_step_s";
     EXPECT_EQ(message_of([&] { simulate(r, "", sweep); }).rfind("case 'x': simulate.integration_step_s: ", 0),
               0u);
     EXPECT_EQ(message_of([&] { simulate(r, "", {}); }).rfind("--integration-step-s: ", 0), 0u);
