@@ -84,19 +84,6 @@ InputLimits input_limits_from_json(JsonObjectReader& r, InputLimits limits) {
   return limits;
 }
 
-nlohmann::json input_limits_to_json(const InputLimits& limits) {
-  nlohmann::json j = {
-      {"max_log_mib", static_cast<double>(limits.max_log_bytes) / static_cast<double>(1 << 20)},
-      {"max_time_gap_samples", limits.max_time_gap_samples},
-      {"time_gaps", limits.accept_time_gaps ? "accept" : "error"}};
-  // The table's keys only when they differ from the default: configs and results that do not set them
-  // print as before the keys existed (results bit-identical).
-  const nlohmann::json table = settings_to_json(input_settings_table(), limits);
-  const nlohmann::json defaults = settings_to_json(input_settings_table(), InputLimits{});
-  for (const auto& [key, value] : table.items())
-    if (value != defaults.at(key)) j[key] = value;
-  return j;
-}
 
 }  // namespace
 
@@ -164,6 +151,20 @@ nlohmann::json time_window_to_json(const TimeWindow& w) {
   nlohmann::json j = nlohmann::json::object();
   if (w.start_s) j["start_s"] = *w.start_s;
   if (w.end_s) j["end_s"] = *w.end_s;
+  return j;
+}
+
+nlohmann::json input_limits_to_json(const InputLimits& limits) {
+  nlohmann::json j = {
+      {"max_log_mib", static_cast<double>(limits.max_log_bytes) / static_cast<double>(1 << 20)},
+      {"max_time_gap_samples", limits.max_time_gap_samples},
+      {"time_gaps", limits.accept_time_gaps ? "accept" : "error"}};
+  // The table's keys only when they differ from the default: configs and results that do not set them
+  // print as before the keys existed (results bit-identical).
+  const nlohmann::json table = settings_to_json(input_settings_table(), limits);
+  const nlohmann::json defaults = settings_to_json(input_settings_table(), InputLimits{});
+  for (const auto& [key, value] : table.items())
+    if (value != defaults.at(key)) j[key] = value;
   return j;
 }
 

@@ -63,7 +63,7 @@ std::string truth_key(const SweepConfig& config, const Scenario& s) {
   // writes it (a key added to the block is in the key with it). A simulation reads no log: neither.
   const auto log_reading = [&] {
     key["columns"] = column_map_to_json(s.run.columns);
-    key["input"] = run_config_to_json(s.run).at("input");
+    key["input"] = input_limits_to_json(s.run.input);
   };
   if (s.simulation) {
     const SimulatedCase& sim = *s.simulation;

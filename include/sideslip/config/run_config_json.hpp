@@ -31,5 +31,8 @@ RunConfig load_run_config(const std::string& path, RunConfig base = {});
 nlohmann::json run_config_to_json(const RunConfig& config);
 // {"start_s": S, "end_s": E}, only the bounds that are set ({} for the whole log).
 nlohmann::json time_window_to_json(const TimeWindow& window);
+// The run config's "input" block (input.* keys: the log's size and time-gap limits, the table's keys
+// where they differ from the defaults).
+nlohmann::json input_limits_to_json(const InputLimits& limits);
 
 }  // namespace sideslip
