@@ -131,7 +131,8 @@ void run_replay(const SimulateArgs& args) {
 
   const SimulationNames names;
   const ReplayedTruth replayed = replay(request, names);
-  write_file_atomically(args.output, format_maneuver_csv(sim::simulation_table(replayed.simulated.result)), inputs);
+  write_file_atomically(args.output, format_maneuver_csv(sim::simulation_table(replayed.simulated.result)),
+                        inputs);
   const ReplayOutcome outcome = replay_outcome(replayed);
   ReplayComparison comparison;
   if (outcome.status == "completed")

@@ -99,7 +99,8 @@ EstimatorSettings estimator_settings_from_json(JsonObjectReader& r, EstimatorSet
     // generalization suite's evaluation half (docs/fusion.md#ablation).
     for (const char* key : {"adaptive_tire_noise", "innovation_window_s", "innovation_threshold"})
       if (f->has(key))
-        f->fail(key, "removed in 0.2.0 (the innovation-based inflation of R2 did not pay its way): delete it");
+        f->fail(key,
+                "removed in 0.2.0 (the innovation-based inflation of R2 did not pay its way): delete it");
     // Bounds per key here; the cross-checks (min ≤ µ0 ≤ max) are FusionEkf's.
     read_settings(*f, fusion_settings_table(), s.fusion);
     f->finish();

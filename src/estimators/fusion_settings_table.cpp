@@ -71,8 +71,9 @@ constexpr SettingField<F> kFusionSettings[] = {
                    "the model's tire force |∂h/∂k| and |ay,m| at or above which k and s learn"),
     number_setting("friction_utilisation", &F::friction_utilisation, "", kPositive,
                    "the tire utilisation ρ at or above which µ learns"),
-    number_setting("scale_utilisation", &F::scale_utilisation, "", kPositive,
-                   "the tire utilisation ρ at or above which s holds (the tire law's shape error near the limit)"),
+    number_setting(
+        "scale_utilisation", &F::scale_utilisation, "", kPositive,
+        "the tire utilisation ρ at or above which s holds (the tire law's shape error near the limit)"),
     number_setting("initial_vx_std_mps", &F::initial_vx_std_mps, "m/s", kPositive, "P0 of vx"),
     number_setting("initial_vy_std_mps", &F::initial_vy_std_mps, "m/s", kPositive, "P0 of vy"),
 };

@@ -41,7 +41,8 @@ double wheel_speed_mps(const Trace& t, std::size_t w, std::size_t k, double whee
 double sigma_of(const SensorSettings& s, NoiseStream id) {
   for (const auto& [stream, sigma] : kNoiseStreamSigmas)
     if (stream == id) return s.*sigma;
-  throw std::logic_error(fmt::format("noise stream {} is not in kNoiseStreamSigmas", static_cast<std::uint64_t>(id)));
+  throw std::logic_error(
+      fmt::format("noise stream {} is not in kNoiseStreamSigmas", static_cast<std::uint64_t>(id)));
 }
 
 // Adds bias + σ·N(0,1) from its own stream to every sample of one signal (σ: sigma_of(s, id)).

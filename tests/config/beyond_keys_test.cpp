@@ -105,9 +105,10 @@ TEST(BeyondKeys, BadValuesNameTheKeyPath) {
       "this block");
   // So is fusion's λ (innovation-based inflation of R2): each of its three keys names the removal.
   for (const std::string key : {"adaptive_tire_noise", "innovation_window_s", "innovation_threshold"})
-    EXPECT_EQ(run_config_error_of(R"({"estimators": {"fusion": {")" + key + R"(": 1}}})"),
-              "cfg.json: key 'estimators.fusion." + key +
-                  "': removed in 0.2.0 (the innovation-based inflation of R2 did not pay its way): delete it");
+    EXPECT_EQ(
+        run_config_error_of(R"({"estimators": {"fusion": {")" + key + R"(": 1}}})"),
+        "cfg.json: key 'estimators.fusion." + key +
+            "': removed in 0.2.0 (the innovation-based inflation of R2 did not pay its way): delete it");
   EXPECT_EQ(run_config_error_of(R"({"sensors": {"ay_latency_s": -0.04}})"),
             "cfg.json: key 'sensors.ay_latency_s': must be >= 0 (got -0.04)");
   EXPECT_EQ(run_config_error_of(R"({"sensors": {"accelerometer_source": "imu"}})"),

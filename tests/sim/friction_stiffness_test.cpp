@@ -145,7 +145,8 @@ TEST(FrictionStiffness, SteadyCircleMatchesTheBicycleModelWithScaledStiffnesses)
   bicycle(mu / v.tire.reference_friction, r_scaled, beta_scaled);
   bicycle(1.0, r_unscaled, beta_unscaled);
   const double r_sim = t.yaw_rate_rad_s.back(), beta_sim = t.beta_rad.back();
-  EXPECT_LT(std::abs(units::mps2_to_g(t.ay_mps2.back())), 0.2 * mu / 0.85);  // the share of µ g of the µ_ref steady-circle test
+  // The share of µ g of the µ_ref steady-circle test.
+  EXPECT_LT(std::abs(units::mps2_to_g(t.ay_mps2.back())), 0.2 * mu / 0.85);
   EXPECT_NEAR(r_sim, r_scaled, 0.05 * std::abs(r_scaled));
   EXPECT_NEAR(beta_sim, beta_scaled, 0.05 * std::abs(beta_scaled));
   // The two models differ by far more than the tolerance, so the check tells them apart.

@@ -1,7 +1,8 @@
 #pragma once
 // A maneuver file as columns: names as in the header, values in the file's own units (CarSim: km/h,
 // g, deg, deg/s, rpm). The CSV reader fills one from text; a simulation's file form is one
-// (sim/simulation_table.hpp) and the writer prints it; trace_from_table() (formats/trace_from_table.hpp) converts one to a SI Trace.
+// (sim/simulation_table.hpp) and the writer prints it; trace_from_table() (formats/trace_from_table.hpp)
+// converts one to a SI Trace.
 #include <cstddef>
 #include <string>
 #include <vector>
