@@ -83,6 +83,13 @@ struct Measurement {
   double speed_mps = 0.0;       // v_x,t: transmission / wheel speed (eq 15), or true vx with an error
 };
 
+// What Measurement::speed_mps measures, for one run (Estimator::describe_speed): the mean rolling speed
+// of a set of wheels, `steered_share` of them on the steered front axle (the four wheels: 0.5); 0 when it
+// is vx itself (the true vx, or the rear axle, whose wheels roll along the body's x axis).
+struct SpeedSensor {
+  double steered_share = 0.0;
+};
+
 // Why a step did not apply an estimator's normal measurement update, one bit per reason
 // (Estimate::gates). Every counted step column of the results derives from these bits.
 enum class GateReason : std::uint8_t {

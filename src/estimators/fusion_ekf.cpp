@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "estimator_validation.hpp"
@@ -220,6 +221,13 @@ void FusionEkf::reset(const Measurement& first) {
   last_.vx_mps = prior_state_(fusion::kVx);
 }
 
+void FusionEkf::describe_speed(const SpeedSensor& sensor) {
+  if (!(sensor.steered_share >= 0.0 && sensor.steered_share <= 1.0)) {
+    throw std::invalid_argument("fusion: the speed's steered-wheel share must lie in [0, 1]");
+  }
+  speed_steered_share_ = fusion_.steered_wheel_speed ? sensor.steered_share : 0.0;
+}
+
 Estimate FusionEkf::step(const Measurement& m) {
   // 1. Invalid input: hold everything.
   if (!detail::valid_sample(m)) return detail::held_after_fault(last_);
@@ -280,16 +288,22 @@ Estimate FusionEkf::hold_at_low_speed(const Measurement& m) {
   return out;
 }
 
-// 3. Speed update: y1 = vx,t, H1 = [1 0 0 0], R1 = σv² (paper eqs 15-17, 22-24). A slow state the
-// last tire update held is held here too (on a curve vx' = ax + r·vy makes vx tell vy, and through vy
-// the excited slow states; an unexcited one would move only through the correlation the tire update's
-// linearisation left). Holding every slow state here, a first design, gave 13× the best paper
+// 3. Speed update: y1 = vx,t, h1 and H1 from fusion_model.hpp (the paper's H1 = [1 0 …] for w = 0),
+// R1 = σv² (paper eqs 15-17, 22-24). A slow state the last tire update held is held here too (on a
+// curve vx' = ax + r·vy makes vx tell vy, and through vy the excited slow states; an unexcited one
+// would move only through the correlation the tire update's linearisation left). Holding every slow state here, a first design, gave 13× the best paper
 // estimator's error on a circle; holding none, 4.6× on a step steer (the tuning half).
 FusionEkf::FusedMeasurement FusionEkf::update_speed(State& x, Covariance& p, const Measurement& m) const {
-  const double innovation = m.speed_mps - x(fusion::kVx);
-  const State p_h = p.col(fusion::kVx);  // P H1ᵀ with H1 = e_vx
-  const ScalarUpdate speed = scalar_update(x, p, p_h, p_h(fusion::kVx), innovation,
-                                           fusion_.speed_noise_mps * fusion_.speed_noise_mps, learns_);
+  const fusion::SpeedPrediction predicted = model_.wheel_speed(x, m, speed_steered_share_);
+  const double innovation = m.speed_mps - predicted.speed_mps;
+  // P H1ᵀ: H1 is nonzero in vx and vy only (fusion_model.hpp), e_vx where the speed is vx.
+  const State p_h = speed_steered_share_ == 0.0 ? State(p.col(fusion::kVx))
+                                                : State(p.col(fusion::kVx) * predicted.jacobian(fusion::kVx) +
+                                                        p.col(fusion::kVy) * predicted.jacobian(fusion::kVy));
+  const double h_p_h =
+      predicted.jacobian(fusion::kVx) * p_h(fusion::kVx) + predicted.jacobian(fusion::kVy) * p_h(fusion::kVy);
+  const ScalarUpdate speed =
+      scalar_update(x, p, p_h, h_p_h, innovation, fusion_.speed_noise_mps * fusion_.speed_noise_mps, learns_);
   return {innovation, speed.innovation_variance, speed.valid, speed.valid, speed.gain};
 }
 

@@ -94,6 +94,23 @@ LateralPrediction FusionModel::lateral_accel(const State& x, const Measurement& 
   return out;
 }
 
+SpeedPrediction FusionModel::wheel_speed(const State& x, const Measurement& m, double steered_share) const {
+  const double w = steered_share;
+  SpeedPrediction out;
+  if (w == 0.0) {  // vx itself: the paper's H1 (and no trigonometry per step)
+    out.speed_mps = x(kVx);
+    out.jacobian(kVx) = 1.0;
+    return out;
+  }
+  const double cos_steer = std::cos(m.steer_rad);
+  const double sin_steer = std::sin(m.steer_rad);
+  out.speed_mps =
+      (1.0 - w) * x(kVx) + w * (x(kVx) * cos_steer + (x(kVy) + front_m_ * m.yaw_rate_rad_s) * sin_steer);
+  out.jacobian(kVx) = (1.0 - w) + w * cos_steer;
+  out.jacobian(kVy) = w * sin_steer;
+  return out;
+}
+
 double FusionModel::linear_lateral_velocity_mps(const Measurement& m, double vx_mps) const {
   const double cf = stiffness_front_n_per_rad_, cr = stiffness_rear_n_per_rad_;
   return (vx_mps * (cf * m.steer_rad - mass_kg_ * m.ay_mps2) -

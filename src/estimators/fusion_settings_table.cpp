@@ -74,6 +74,9 @@ constexpr SettingField<F> kFusionSettings[] = {
     number_setting(
         "scale_utilisation", &F::scale_utilisation, "", kPositive,
         "the tire utilisation ρ at or above which s holds (the tire law's shape error near the limit)"),
+    flag_setting("steered_wheel_speed", &F::steered_wheel_speed,
+                 "model a wheel-speed signal's steered wheels, which roll along their heading "
+                 "(vx cos δ + (vy + a r) sin δ); off: the speed is vx"),
     number_setting("initial_vx_std_mps", &F::initial_vx_std_mps, "m/s", kPositive, "P0 of vx"),
     number_setting("initial_vy_std_mps", &F::initial_vy_std_mps, "m/s", kPositive, "P0 of vy"),
 };

@@ -35,6 +35,10 @@ void EstimatorSet::attach_recorded(const Trace& truth_at_T) {
   }
 }
 
+void EstimatorSet::describe_speed(const SpeedSensor& sensor) {
+  for (Estimator* e : pointers_) e->describe_speed(sensor);
+}
+
 MeasuredStream measure(const WindowedTrace& truth, const VehicleParams& vehicle, const RunConfig& config,
                        std::size_t seed_index, const std::string& source) {
   MeasuredStream out;
@@ -51,6 +55,7 @@ RunOutcome run_pipeline(const WindowedTrace& truth, const VehicleParams& vehicle
                         EstimatorSet& estimators, std::size_t seed_index, const std::string& source,
                         TraceSink* sink) {
   estimators.attach_recorded(truth.trace);
+  estimators.describe_speed(speed_sensor(truth.trace, config.sensors));
   const MeasuredStream stream = measure(truth, vehicle, config, seed_index, source);
   return {stream.calibration,
           run_lockstep(truth.trace, stream.measurements, estimators.all(), config.metrics, sink)};

@@ -139,6 +139,16 @@ SpeedSource resolve_speed_source(const Trace& truth, const SensorSettings& setti
   return has_wheel_speeds(truth, settings.wheel_axle) ? SpeedSource::kWheels : SpeedSource::kTrueVx;
 }
 
+SpeedSensor speed_sensor(const Trace& truth, const SensorSettings& settings) {
+  SpeedSensor out;
+  if (resolve_speed_source(truth, settings) != SpeedSource::kWheels) return out;
+  const std::vector<std::size_t> wheels = wheels_of(settings.wheel_axle);
+  const auto steered = std::count_if(wheels.begin(), wheels.end(),
+                                     [](std::size_t w) { return w == kFrontLeft || w == kFrontRight; });
+  out.steered_share = static_cast<double>(steered) / static_cast<double>(wheels.size());
+  return out;
+}
+
 double quantize(double value, double step) { return step > 0.0 ? step * std::round(value / step) : value; }
 
 std::vector<Measurement> make_measurements(const Trace& truth, const SensorSettings& s,

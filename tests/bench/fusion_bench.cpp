@@ -53,4 +53,12 @@ void BM_FusionEkfStep(benchmark::State& state) {
 }
 BENCHMARK(BM_FusionEkfStep);
 
+// The same with the speed a four-wheel mean (SpeedSensor share 0.5): the steered-wheel speed model.
+void BM_FusionEkfStepFourWheelSpeed(benchmark::State& state) {
+  sideslip::FusionEkf filter(big_suv(), sideslip::EstimatorSettings{}, sideslip::FusionSettings{});
+  filter.describe_speed(sideslip::SpeedSensor{0.5});
+  run(state, filter);
+}
+BENCHMARK(BM_FusionEkfStepFourWheelSpeed);
+
 }  // namespace

@@ -127,25 +127,54 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
   }
 }
 
-// Started exactly at the truth on noise-free data from its own model, the filter stays there: the truth
-// is a fixed point of the recursion (every innovation is zero), whatever P does.
-TEST(FusionEkf, TruthIsAFixedPointOnNoiseFreeConsistentData) {
-  const VehicleParams v = test::big_suv();
-  FusionSettings fs;
+// Noise-free data of the filter's own model, a 20 s slalom started at the state reset() starts from; the
+// speed vx or the four wheels' mean (the front pair rolling along δ, test::four_wheel_mean_speed).
+std::vector<test::Sample> consistent_slalom(const VehicleParams& v, const FusionSettings& fs,
+                                            bool four_wheel_speed) {
   test::GeneratorOptions o;
   o.noise = false;
   o.random_walks = false;
   o.duration_s = 20.0;
-  o.initial << 20.0, 0.0, 0.0, 0.0, 0.85, 1.0, 0.0;  // the state reset() starts from
-  const auto data = test::generate(v, fs, slalom(0.25, 4.0), o);
+  o.four_wheel_speed = four_wheel_speed;
+  o.initial << 20.0, 0.0, 0.0, 0.0, 0.85, 1.0, 0.0;
+  return test::generate(v, fs, slalom(0.25, 4.0), o);
+}
+
+// The largest |x̂ − x| over the run of a filter started at the truth and told the speed's steered share.
+double worst_state_error(const VehicleParams& v, const FusionSettings& fs,
+                         const std::vector<test::Sample>& data, double steered_share) {
   FusionEkf ekf(v, base_settings(), fs);
+  ekf.describe_speed(SpeedSensor{steered_share});
   ekf.reset(test::first_measurement(20.0));
   double worst = 0.0;
   for (const auto& s : data) {
     ekf.step(s.measurement);
     worst = std::max(worst, (ekf.state() - s.truth).cwiseAbs().maxCoeff());
   }
-  EXPECT_LT(worst, 1e-9);
+  return worst;
+}
+
+// Started exactly at the truth on noise-free data from its own model, the filter stays there: the truth
+// is a fixed point of the recursion (every innovation is zero), whatever P does.
+TEST(FusionEkf, TruthIsAFixedPointOnNoiseFreeConsistentData) {
+  const VehicleParams v = test::big_suv();
+  const FusionSettings fs;
+  EXPECT_LT(worst_state_error(v, fs, consistent_slalom(v, fs, false), 0.0), 1e-9);
+}
+
+// The same with the speed a four-wheel mean: told so (SpeedSensor, share 0.5) the filter's h1 is that
+// speed and the truth stays a fixed point. Taken as vx (not told, or steered_wheel_speed off, both the
+// paper's eq 15) it is not: the speed innovation (vy + a r) sin δ / 2 moves the state.
+TEST(FusionEkf, TruthIsAFixedPointWithAFourWheelSpeedWhenTheFilterIsToldSo) {
+  const VehicleParams v = test::big_suv();
+  const FusionSettings fs;
+  const std::vector<test::Sample> data = consistent_slalom(v, fs, true);
+  EXPECT_LT(worst_state_error(v, fs, data, 0.5), 1e-9);
+  EXPECT_GT(worst_state_error(v, fs, data, 0.0), 1e-3);
+  FusionSettings off = fs;
+  off.steered_wheel_speed = false;
+  EXPECT_EQ(worst_state_error(v, off, data, 0.5), worst_state_error(v, fs, data, 0.0));
+  EXPECT_THROW(FusionEkf(v, base_settings(), fs).describe_speed(SpeedSensor{1.5}), std::invalid_argument);
 }
 
 // Noise-free consistent data, wrong initial vy, bias, scale, friction and stiffness scale (k = 0.8): the

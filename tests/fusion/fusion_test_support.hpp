@@ -35,6 +35,18 @@ struct Profile {
   std::function<double(double)> ax_mps2 = [](double) { return 0.0; };
 };
 
+// The mean rolling speed of the four wheels, wheel by wheel: a wheel centre at (x_i, y_i) from the CG
+// moves at (vx − r y_i, vy + r x_i); a free-rolling wheel turns at its component along the wheel's
+// heading (δ at the front, 0 at the rear). Half track 0.8 m (it cancels in the mean).
+inline double four_wheel_mean_speed(const VehicleParams& v, const fusion::State& x, double r, double steer) {
+  const auto rolling = [&](double xi, double yi, double heading) {
+    return (x(fusion::kVx) - r * yi) * std::cos(heading) + (x(fusion::kVy) + r * xi) * std::sin(heading);
+  };
+  const double a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m;
+  return 0.25 *
+         (rolling(a, 0.8, steer) + rolling(a, -0.8, steer) + rolling(-b, 0.8, 0.0) + rolling(-b, -0.8, 0.0));
+}
+
 struct Sample {
   fusion::State truth;  // [vx, vy, b, s, µ, k, g_y] at step k
   Measurement measurement;
@@ -51,6 +63,7 @@ struct GeneratorOptions {
   bool tire_model_error = true;        // ay = tire(x)/m + e, e as the filter's R2 assumes (else e = 0)
   double truth_friction = 0.85;        // initial µ of the truth's brush tire
   double truth_stiffness_scale = 1.0;  // truth's cornering stiffnesses / the nominal ones
+  bool four_wheel_speed = false;       // speed: the four free-rolling wheels' mean (else vx)
   std::uint64_t seed = 1;
 };
 
@@ -95,7 +108,9 @@ inline std::vector<Sample> generate(const VehicleParams& vehicle, const FusionSe
     s.measurement.ax_mps2 = ax + n(fs.accel_noise_mps2);
     s.measurement.ay_mps2 = scale * ay + x(fusion::kAyBias) + n(fs.accel_noise_mps2);
     s.measurement.steer_rad = steer;
-    s.measurement.speed_mps = x(fusion::kVx) + n(fs.speed_noise_mps);
+    s.measurement.speed_mps =
+        (o.four_wheel_speed ? four_wheel_mean_speed(vehicle, x, r, steer) : x(fusion::kVx)) +
+        n(fs.speed_noise_mps);
     out.push_back(s);
     fusion::State next = x;
     next(fusion::kVx) = x(fusion::kVx) + o.period_s * (ax + r * x(fusion::kVy));

@@ -140,6 +140,26 @@ TEST(SensorModel, WheelSpeedIsOmegaTimesScaledRadius) {
   EXPECT_EQ(resolve_speed_source(wheel_truth(5, false), paper_sensor_settings()), SpeedSource::kTrueVx);
 }
 
+// What the estimators are told the speed measures (SpeedSensor): the front wheels' share of the averaged
+// wheels, the same wheels make_measurements averages; the true vx has none.
+TEST(SensorModel, SpeedSensorNamesTheSteeredWheelsShareOfTheAverage) {
+  SensorSettings s = no_noise_sensor_settings();
+  const Trace wheels = wheel_truth(5, true);
+  s.speed_source = SpeedSource::kWheels;
+  s.wheel_axle = WheelAxle::kBoth;
+  EXPECT_EQ(speed_sensor(wheels, s).steered_share, 0.5);
+  s.wheel_axle = WheelAxle::kFront;
+  EXPECT_EQ(speed_sensor(wheels, s).steered_share, 1.0);
+  s.wheel_axle = WheelAxle::kRear;
+  EXPECT_EQ(speed_sensor(wheels, s).steered_share, 0.0);
+  s.wheel_axle = WheelAxle::kBoth;
+  s.speed_source = SpeedSource::kTrueVx;
+  EXPECT_EQ(speed_sensor(wheels, s).steered_share, 0.0);
+  s.speed_source = SpeedSource::kAuto;  // auto: the wheels where the log has them
+  EXPECT_EQ(speed_sensor(wheels, s).steered_share, 0.5);
+  EXPECT_EQ(speed_sensor(wheel_truth(5, false), s).steered_share, 0.0);
+}
+
 TEST(SensorModel, WheelsRequestedButAbsentIsAnInputError) {
   SensorSettings s = paper_sensor_settings();
   s.speed_source = SpeedSource::kWheels;

@@ -35,6 +35,10 @@ class Estimator {
   // at t_k (Aoki, F&W: the state of the forward rule at t_k; EKF: the posterior after y_k).
   virtual void reset(const Measurement& first) = 0;
 
+  // What the runs' speed signal measures (signals.hpp), told before reset(). The paper's estimators take
+  // it as vx (eq 15) and ignore this; fusion models the steered wheels' share of it.
+  virtual void describe_speed(const SpeedSensor&) {}
+
   // Advance by one sample period T with the measurement at step k and return the record for step k.
   // Must never return a non-finite estimate: invalid input is flagged (GateReason::kFault) and held.
   virtual Estimate step(const Measurement& m) = 0;

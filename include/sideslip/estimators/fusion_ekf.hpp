@@ -13,15 +13,16 @@
 // tests/golden/generalization_ablation.md of round 4.)
 //
 // Models: fusion_model.hpp (state x = [vx, vy, b, s, µ, k, g_y], process f, pseudo-measurement h).
-// Measurements: y1 = vx,t = vx + v (R1 = σv²), y2 = ay,m = h(x) + v_tire (R2 below).
+// Measurements: y1 = vx,t = h1(x) + v (R1 = σv²; h1 the wheels' rolling speed, vx itself for the true vx
+// or the rear axle: fusion_model.hpp), y2 = ay,m = h(x) + v_tire (R2 below).
 // Each step, "current estimator" form as the paper's EKF (eqs 21-24):
 //   1. A sample with a non-finite field: hold x̄, M, flag fault, return the last estimate.
 //   1b. Measured sensor noise (difference_noise_estimator.hpp): σ̂² of r_m, ax,m, ay,m from second
 //      differences; Q = diag(σr², σa², σa²) + their excess over the model's white variance (σr², σa²,
 //      σ0²), e = (σ̂² − σ_ref²) clamp((σ̂²/σ_ref² − 1)/(κ − 1), 0, 1); ay's excess also enters R2.
 //   2. vx,t < min_speed_mps: β̂ = 0, v̄x = vx,t, the rest and M held (gated, low_speed).
-//   3. Speed update, scalar: S1 = H1 M H1ᵀ + R1, K1 = M H1ᵀ / S1, x += K1 ν1, Joseph-form P; the slow
-//      states the last tire update held keep a zero gain (below).
+//   3. Speed update, scalar, ν1 = vx,t − h1(x̄): S1 = H1 M H1ᵀ + R1, K1 = M H1ᵀ / S1, x += K1 ν1,
+//      Joseph-form P; the slow states the last tire update held keep a zero gain (below).
 //   4. Tire update, scalar: ρ = max axle utilisation at x; R2 = σ0² + (σsat ρ²)² + e_ay;
 //      S2 = H2 P H2ᵀ + R2 (checked positive and finite, else gated), K2 = P H2ᵀ / S2, Joseph-form P;
 //      Excitation gates: the gain of each slow state its excitation does not reach is 0 (a consider
@@ -100,6 +101,8 @@ class FusionEkf final : public Estimator {
 
   std::string_view id() const override { return "fusion"; }
   void reset(const Measurement& first) override;
+  // The steered wheels' share of the speed (fusion_model.hpp, h1), unless `steered_wheel_speed` is off.
+  void describe_speed(const SpeedSensor& sensor) override;
   Estimate step(const Measurement& m) override;
   RecordLayout record_layout() const override {
     return {.innovations = {true, true, false}, .states = fusion_internal_states()};
@@ -153,6 +156,7 @@ class FusionEkf final : public Estimator {
   Eigen::Vector3d nominal_input_noise_;                // diag of Q from the settings: σr², σa², σa²
   Eigen::Vector3d input_noise_;                        // diag of Q this step (measured_input_noise)
   fusion::State learns_ = fusion::State::Ones();       // this step's gate mask (excited_states)
+  double speed_steered_share_ = 0.0;                   // w of h1 (describe_speed)
   double ay_excess_noise_ = 0.0;                       // measured ay,m variance beyond the model's, (m/s²)²
   fusion::State prior_state_ = fusion::State::Zero();  // x̄_k
   fusion::Covariance prior_covariance_ = fusion::Covariance::Zero();      // M_k

@@ -34,6 +34,14 @@
 //   αf = atan((vy + a r)/vx) − δ,  αr = atan((vy − b_r r)/vx)   (ISO, docs/paper_equations.md "Conventions")
 //   Fy: brush law (brush_tire.hpp) with the axle stiffness k C and F_max = µ F_z,static.
 //   ∂h/∂k = (1 + s) (C_f ∂Fyf/∂C cos δ + C_r ∂Fyr/∂C) / m,  ∂h/∂µ = (1 + s) (F_zf ∂Fyf/∂F_max cos δ + …) / m.
+// Speed measurement: the mean rolling speed of the wheels the run's speed averages (SpeedSensor), a share
+// w of them steered by δ. A free-rolling wheel turns at its centre's velocity along its heading, for a
+// wheel at (x_i, y_i) from the CG (vx − r y_i) cos δ_i + (vy + r x_i) sin δ_i (the wheel ground-contact
+// velocities of Kiencke & Nielsen, "Automotive Control Systems", 2nd ed., Springer 2005); for a left/right
+// pair at one δ the track terms cancel, so
+//   vx,t = h1(x) + v_speed,  h1(x) = (1 − w) vx + w (vx cos δ + (vy + a r) sin δ)
+// (w = 0: H1 = [1 0 …], the paper's eq 15). On a four-wheel mean at 15° of sideslip and 3.4° of road-wheel
+// angle the steered term is −0.2 m/s: taken as vx, it bent v̂y through vx' = ax + r vy.
 // µ and k are kept inside their ranges by the filter (a projection after each update).
 #include <Eigen/Core>
 
@@ -60,6 +68,12 @@ struct LateralPrediction {
   double utilisation = 0.0;
 };
 
+// h1(x) and H1 = ∂h1/∂x.
+struct SpeedPrediction {
+  double speed_mps = 0.0;
+  MeasurementRow jacobian = MeasurementRow::Zero();
+};
+
 class FusionModel {
  public:
   explicit FusionModel(const VehicleParams& vehicle);
@@ -72,6 +86,8 @@ class FusionModel {
   NoiseInput noise_input(const State& x, double period_s) const;
   // h(x) and H = ∂h/∂x. Requires x(kVx) > 0 (callers guard low speed).
   LateralPrediction lateral_accel(const State& x, const Measurement& m) const;
+  // h1(x), H1 for a speed signal with steered share w (SpeedSensor::steered_share).
+  SpeedPrediction wheel_speed(const State& x, const Measurement& m, double steered_share) const;
   // The dynamic (steady-state linear bicycle) solution for vy from one measurement, the filter's restart
   // point after a reset: m ay = −Cf ((vy + a r)/vx − δ) − Cr (vy − b r)/vx solved for vy,
   //   vy = (vx (Cf δ − m ay,m) − (Cf a − Cr b) r) / (Cf + Cr)   (small angles, cos δ ≈ 1; Aoki's model).

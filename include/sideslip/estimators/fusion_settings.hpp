@@ -100,6 +100,12 @@ struct FusionSettings {
   // max 1.35-1.39° against 1.41°), below 0.85 the REVS calibration max grows to 2.3-3.3°; 0.9 for the margin.
   double scale_utilisation = 0.9;
 
+  // The speed update's model of a wheel-speed signal: the steered wheels roll along their heading, not
+  // along the body's x axis (fusion_model.hpp, h1). Off: the speed is taken as vx (the paper's eq 15).
+  // Found on the tuning half's step steers (15° of sideslip, the four-wheel mean 0.1-0.2 m/s below vx);
+  // a model, not a tuning: it has no parameter.
+  bool steered_wheel_speed = true;
+
   double initial_vx_std_mps = 0.1;  // P0 as the paper's EKF [A]
   double initial_vy_std_mps = 0.1;
 };

@@ -48,6 +48,8 @@ class EstimatorSet {
   // Gives each recorded estimator (estimators.recorded) its series from the truth at T; run_pipeline
   // calls it. InputError when the truth lacks it (a trace not read through the run's column map).
   void attach_recorded(const Trace& truth_at_T);
+  // Tells every estimator what the run's speed signal measures (Estimator::describe_speed).
+  void describe_speed(const SpeedSensor& sensor);
 
  private:
   std::vector<std::unique_ptr<Estimator>> owned_;

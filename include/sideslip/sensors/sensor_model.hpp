@@ -113,6 +113,9 @@ double quantize(double value, double step);
 bool has_wheel_speeds(const Trace& truth, WheelAxle axle);
 // The speed source that `settings` resolves to on this trace (kAuto → kWheels or kTrueVx).
 SpeedSource resolve_speed_source(const Trace& truth, const SensorSettings& settings);
+// What the speed make_measurements gives measures: the steered (front) wheels' share of the averaged
+// wheels for the wheel source, 0 for the true vx.
+SpeedSensor speed_sensor(const Trace& truth, const SensorSettings& settings);
 
 // One Measurement per sample of `truth_at_T`. Each signal's noise comes from its own stream, seeded by
 // derive_stream_seed(seed, run_index, NoiseStream), so signals do not shift one another. Throws
