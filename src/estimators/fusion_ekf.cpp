@@ -291,8 +291,9 @@ Estimate FusionEkf::hold_at_low_speed(const Measurement& m) {
 // 3. Speed update: y1 = vx,t, h1 and H1 from fusion_model.hpp (the paper's H1 = [1 0 …] for w = 0),
 // R1 = σv² (paper eqs 15-17, 22-24). A slow state the last tire update held is held here too (on a
 // curve vx' = ax + r·vy makes vx tell vy, and through vy the excited slow states; an unexcited one
-// would move only through the correlation the tire update's linearisation left). Holding every slow state here, a first design, gave 13× the best paper
-// estimator's error on a circle; holding none, 4.6× on a step steer (the tuning half).
+// would move only through the correlation the tire update's linearisation left). Holding every slow
+// state here, a first design, gave 13× the best paper estimator's error on a circle; holding none, 4.6×
+// on a step steer (the tuning half).
 FusionEkf::FusedMeasurement FusionEkf::update_speed(State& x, Covariance& p, const Measurement& m) const {
   const fusion::SpeedPrediction predicted = model_.wheel_speed(x, m, speed_steered_share_);
   const double innovation = m.speed_mps - predicted.speed_mps;

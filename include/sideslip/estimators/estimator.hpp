@@ -35,7 +35,7 @@ class Estimator {
   // at t_k (Aoki, F&W: the state of the forward rule at t_k; EKF: the posterior after y_k).
   virtual void reset(const Measurement& first) = 0;
 
-  // What the runs' speed signal measures (signals.hpp), told before reset(). The paper's estimators take
+  // What the run's speed signal measures (signals.hpp), told before reset(). The paper's estimators take
   // it as vx (eq 15) and ignore this; fusion models the steered wheels' share of it.
   virtual void describe_speed(const SpeedSensor&) {}
 
