@@ -116,28 +116,21 @@ TEST(FusionModel, OnlyTheVelocityRowsOfTheTransitionDifferFromTheIdentity) {
   }
 }
 
-// The speed model h1 against the rigid body taken wheel by wheel: each wheel centre at (x_i, y_i) from the
-// CG moves at (vx − r y_i, vy + r x_i), and a free-rolling wheel turns at that velocity's component along
-// its heading (δ at the front, 0 at the rear). The mean over the averaged wheels is h1 for any track width
-// (the left/right terms cancel), and H1 is its derivative.
+// The speed model h1 against the rigid body taken wheel by wheel (test::axle_mean_rolling_speed; δ at the
+// front, 0 at the rear): the mean over the averaged wheels is h1 for any track width (the left/right terms
+// cancel), and H1 is its derivative.
 TEST(FusionModel, WheelSpeedIsTheMeanRollingSpeedOfTheAveragedWheels) {
   const VehicleParams v = test::big_suv();
   const fusion::FusionModel model(v);
   const double a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m, half_track = 0.8;
-  const auto rolling = [&](const fusion::State& x, const Measurement& m, double xi, double yi,
-                           double heading) {
-    return (x(fusion::kVx) - m.yaw_rate_rad_s * yi) * std::cos(heading) +
-           (x(fusion::kVy) + m.yaw_rate_rad_s * xi) * std::sin(heading);
-  };
   for (int trial = 0; trial < 10; ++trial) {
     fusion::State x;
     x << 8.0 + 3.0 * trial, -4.0 + 0.9 * trial, 0.2, 0.03, 0.8, 1.1, 0.0;
     Measurement m;
     m.yaw_rate_rad_s = -0.6 + 0.13 * trial;
     m.steer_rad = -0.3 + 0.07 * trial;
-    const double front =
-        0.5 * (rolling(x, m, a, half_track, m.steer_rad) + rolling(x, m, a, -half_track, m.steer_rad));
-    const double rear = 0.5 * (rolling(x, m, -b, half_track, 0.0) + rolling(x, m, -b, -half_track, 0.0));
+    const double front = test::axle_mean_rolling_speed(x, m.yaw_rate_rad_s, a, half_track, m.steer_rad);
+    const double rear = test::axle_mean_rolling_speed(x, m.yaw_rate_rad_s, -b, half_track, 0.0);
     EXPECT_NEAR(model.wheel_speed(x, m, 0.0).speed_mps, rear, 1e-12);                  // rear: vx
     EXPECT_NEAR(model.wheel_speed(x, m, 1.0).speed_mps, front, 1e-12);                 // front
     EXPECT_NEAR(model.wheel_speed(x, m, 0.5).speed_mps, 0.5 * (front + rear), 1e-12);  // all four

@@ -35,16 +35,22 @@ struct Profile {
   std::function<double(double)> ax_mps2 = [](double) { return 0.0; };
 };
 
-// The mean rolling speed of the four wheels, wheel by wheel: a wheel centre at (x_i, y_i) from the CG
-// moves at (vx − r y_i, vy + r x_i); a free-rolling wheel turns at its component along the wheel's
-// heading (δ at the front, 0 at the rear). Half track 0.8 m (it cancels in the mean).
-inline double four_wheel_mean_speed(const VehicleParams& v, const fusion::State& x, double r, double steer) {
-  const auto rolling = [&](double xi, double yi, double heading) {
+// The rigid body taken wheel by wheel: a wheel centre at (x_i, y_i) from the CG moves at
+// (vx − r y_i, vy + r x_i), and a free-rolling wheel turns at that velocity's component along its heading.
+// The mean of an axle's two wheels, at x_i and ±half_track, both at one heading.
+inline double axle_mean_rolling_speed(const fusion::State& x, double r, double xi, double half_track,
+                                      double heading) {
+  const auto rolling = [&](double yi) {
     return (x(fusion::kVx) - r * yi) * std::cos(heading) + (x(fusion::kVy) + r * xi) * std::sin(heading);
   };
-  const double a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m;
-  return 0.25 *
-         (rolling(a, 0.8, steer) + rolling(a, -0.8, steer) + rolling(-b, 0.8, 0.0) + rolling(-b, -0.8, 0.0));
+  return 0.5 * (rolling(half_track) + rolling(-half_track));
+}
+
+// The mean rolling speed of the four wheels (δ at the front, 0 at the rear). Half track 0.8 m (it cancels
+// in the mean).
+inline double four_wheel_mean_speed(const VehicleParams& v, const fusion::State& x, double r, double steer) {
+  return 0.5 * (axle_mean_rolling_speed(x, r, v.cg_to_front_axle_m, 0.8, steer) +
+                axle_mean_rolling_speed(x, r, -v.cg_to_rear_axle_m, 0.8, 0.0));
 }
 
 struct Sample {
