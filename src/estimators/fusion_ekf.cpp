@@ -293,7 +293,8 @@ Estimate FusionEkf::hold_at_low_speed(const Measurement& m) {
 // curve vx' = ax + r·vy makes vx tell vy, and through vy the excited slow states; an unexcited one
 // would move only through the correlation the tire update's linearisation left). Holding every slow
 // state here, a first design, gave 13× the best paper estimator's error on a circle; holding none, 4.6×
-// on a step steer (the tuning half).
+// on a step steer (the tuning half). s is held here always (`speed_holds_scale`): the wheel speed's
+// longitudinal slip, which the model has not, would be learned as an ay scale (fusion_settings.hpp).
 FusionEkf::FusedMeasurement FusionEkf::update_speed(State& x, Covariance& p, const Measurement& m) const {
   const fusion::SpeedPrediction predicted = model_.wheel_speed(x, m, speed_steered_share_);
   const double innovation = m.speed_mps - predicted.speed_mps;
@@ -303,8 +304,10 @@ FusionEkf::FusedMeasurement FusionEkf::update_speed(State& x, Covariance& p, con
                                                         p.col(fusion::kVy) * predicted.jacobian(fusion::kVy));
   const double h_p_h =
       predicted.jacobian(fusion::kVx) * p_h(fusion::kVx) + predicted.jacobian(fusion::kVy) * p_h(fusion::kVy);
+  State learns = learns_;
+  if (fusion_.speed_holds_scale) learns(fusion::kAyScale) = 0.0;
   const ScalarUpdate speed =
-      scalar_update(x, p, p_h, h_p_h, innovation, fusion_.speed_noise_mps * fusion_.speed_noise_mps, learns_);
+      scalar_update(x, p, p_h, h_p_h, innovation, fusion_.speed_noise_mps * fusion_.speed_noise_mps, learns);
   return {innovation, speed.innovation_variance, speed.valid, speed.valid, speed.gain};
 }
 

@@ -74,6 +74,10 @@ constexpr SettingField<F> kFusionSettings[] = {
     number_setting(
         "scale_utilisation", &F::scale_utilisation, "", kPositive,
         "the tire utilisation ρ at or above which s holds (the tire law's shape error near the limit)"),
+    flag_setting(
+        "speed_holds_scale", &F::speed_holds_scale,
+        "the speed update leaves ŝ where the tire update put it (the wheel speed's longitudinal slip "
+        "would be learned as an ay scale); off: it moves ŝ as the tire update allows"),
     flag_setting("steered_wheel_speed", &F::steered_wheel_speed,
                  "model a wheel-speed signal's steered wheels, which roll along their heading "
                  "(vx cos δ + (vy + a r) sin δ); off: the speed is vx"),

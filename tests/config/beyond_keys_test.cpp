@@ -43,7 +43,8 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
                  "max_cornering_scale": 1.8, "consistency_monitor": false, "consistency_window_s": 1.5,
                  "consistency_probability": 0.999, "measured_input_noise": false, "input_noise_window_s": 3,
                  "input_noise_threshold": 3, "excitation_gates": false, "cornering_accel_mps2": 0.6,
-                 "friction_utilisation": 0.45, "scale_utilisation": 0.8, "steered_wheel_speed": false}},
+                 "friction_utilisation": 0.45, "scale_utilisation": 0.8, "speed_holds_scale": false,
+                 "steered_wheel_speed": false}},
     "calibration": {"mode": "window", "start_s": 0.5, "end_s": 2.5, "max_yaw_rate_deg_s": 2,
                     "max_steer_deg": 1, "max_speed_rate_mps2": 0.5, "min_duration_s": 2}
   })");
@@ -60,6 +61,7 @@ TEST(BeyondKeys, EveryNewKeyIsReadConvertedAndPrintedBack) {
   EXPECT_FALSE(c.estimators.fusion.excitation_gates);
   EXPECT_EQ(c.estimators.fusion.cornering_accel_mps2, 0.6);
   EXPECT_EQ(c.estimators.fusion.scale_utilisation, 0.8);
+  EXPECT_FALSE(c.estimators.fusion.speed_holds_scale);
   EXPECT_FALSE(c.estimators.fusion.steered_wheel_speed);
   EXPECT_EQ(c.estimators.fusion.friction_utilisation, 0.45);
   EXPECT_EQ(c.estimators.fusion.initial_vy_std_mps, 0.3);

@@ -61,11 +61,16 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
     m.time_s = k * t;
     const Estimate e = ekf.step(m);
     // Speed update.
-    const double s1 = p(0, 0) + fs.speed_noise_mps * fs.speed_noise_mps;
-    const fusion::State k1 = p.col(kVx) / s1;
+    const double r1 = fs.speed_noise_mps * fs.speed_noise_mps;
+    const double s1 = p(0, 0) + r1;
+    fusion::State k1 = p.col(kVx) / s1;
+    k1(kAyScale) = 0.0;  // speed_holds_scale: s is a consider state of the speed update (Schmidt)
     const double nu1 = m.speed_mps - x(kVx);
     x += k1 * nu1;
-    p = p - k1 * p.row(kVx);  // (I − K H) P equals the Joseph form for the optimal gain
+    fusion::MeasurementRow h1 = fusion::MeasurementRow::Zero();
+    h1(kVx) = 1.0;
+    const fusion::Covariance a1 = fusion::Covariance::Identity() - k1 * h1;
+    p = a1 * p * a1.transpose() + k1 * r1 * k1.transpose();  // Joseph form, for any gain
     EXPECT_NEAR(e.innovation(InnovationKind::kSpeed).value, nu1, 1e-12);
     EXPECT_NEAR(e.innovation(InnovationKind::kSpeed).variance, s1, 1e-15);
     EXPECT_NEAR(e.gain[0], k1(kVx), 1e-12);
@@ -626,6 +631,47 @@ TEST(FusionEkf, AyScaleHoldsExactlyNearTheLimit) {
   EXPECT_EQ(never.moved, 0);
   EXPECT_GT(by_default.moved, 0);
   EXPECT_GT(by_default.held_at_limit, 0);
+}
+
+// The wheel speed's longitudinal slip is not in the model: a step of it (driving to coasting, the speed
+// 0.15 m/s below vx from 4 s on) under steady cornering on otherwise consistent, noise-free data (truth
+// s = 0). The speed update reaches s only through s → vy' → vy → r·vy → vx, so what it would learn there
+// is the slip, not the scale; with `speed_holds_scale` ŝ moves only through the tire update and stays
+// closer to the truth than when the speed update may move it.
+TEST(FusionEkf, AyScaleIsNotLearnedFromTheWheelSpeedsLongitudinalSlip) {
+  const VehicleParams v = test::big_suv();
+  FusionSettings fs;
+  test::GeneratorOptions o;
+  o.duration_s = 12.0;
+  o.noise = false;
+  o.random_walks = false;
+  o.tire_model_error = false;
+  const auto consistent = test::generate(v, fs, {[](double t) { return t < 2.0 ? 0.0 : 0.25; }}, o);
+  auto slipping = consistent;
+  for (auto& s : slipping) {
+    if (s.measurement.time_s >= 4.0) s.measurement.speed_mps -= 0.15;
+  }
+  auto worst_scale = [&](const std::vector<test::Sample>& data, bool holds) {
+    FusionSettings f = fs;
+    f.speed_holds_scale = holds;
+    FusionEkf ekf(v, base_settings(), f);
+    ekf.reset(test::first_measurement(o.vx0_mps));
+    double worst = 0.0;
+    for (const auto& s : data) {
+      ekf.step(s.measurement);
+      worst = std::max(worst, std::abs(ekf.state()(kAyScale)));
+    }
+    return worst;
+  };
+  // Without the slip the truth is a fixed point either way: what ŝ does below is the slip's.
+  EXPECT_LT(worst_scale(consistent, true), 1e-9);
+  EXPECT_LT(worst_scale(consistent, false), 1e-9);
+  const double held = worst_scale(slipping, true);
+  const double moved = worst_scale(slipping, false);
+  std::printf("speed 0.15 m/s below vx from 4 s: max |s_hat| %.5f held in the speed update, %.5f not\n", held,
+              moved);
+  EXPECT_GT(moved, 0.01);  // allowed, the speed update learns the slip as an ay scale of 1 %
+  EXPECT_LT(held, 0.6 * moved);
 }
 
 TEST(FusionEkf, FrictionIsLearnedNearTheLimitOnLowFriction) {

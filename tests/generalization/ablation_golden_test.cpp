@@ -75,7 +75,7 @@ TEST(GeneralizationAblation, TheReadmeQuotesTheCommittedTable) {
     EXPECT_NE(readme.find(expected + "\n"), std::string::npos) << "README.md lacks the row\n" << expected;
     ++rows;
   }
-  EXPECT_EQ(rows, 11);
+  EXPECT_EQ(rows, 12);
 }
 
 }  // namespace

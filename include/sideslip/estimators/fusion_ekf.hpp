@@ -22,7 +22,8 @@
 //      σ0²), e = (σ̂² − σ_ref²) clamp((σ̂²/σ_ref² − 1)/(κ − 1), 0, 1); ay's excess also enters R2.
 //   2. vx,t < min_speed_mps: β̂ = 0, v̄x = vx,t, the rest and M held (gated, low_speed).
 //   3. Speed update, scalar, ν1 = vx,t − h1(x̄): S1 = H1 M H1ᵀ + R1, K1 = M H1ᵀ / S1, x += K1 ν1,
-//      Joseph-form P; the slow states the last tire update held keep a zero gain (below).
+//      Joseph-form P; the slow states the last tire update held keep a zero gain (below), and so does s
+//      always (`speed_holds_scale`: the wheel speed's longitudinal slip would be learned as an ay scale).
 //   4. Tire update, scalar: ρ = max axle utilisation at x; R2 = σ0² + (σsat ρ²)² + e_ay;
 //      S2 = H2 P H2ᵀ + R2 (checked positive and finite, else gated), K2 = P H2ᵀ / S2, Joseph-form P;
 //      Excitation gates: the gain of each slow state its excitation does not reach is 0 (a consider
@@ -52,9 +53,9 @@
 //      Söderström, Automatica 43(6), 2007). Outside: holds. Bounds [min, max]_cornering_scale (clamped).
 //   s  ay scale (roll gravity, sensor scale): learns as k (s·ay is noise below it) while the tire
 //      utilisation ρ < scale_utilisation (near the limit ∂h/∂k vanishes and ∂h/∂s = F/m does not, so the
-//      tire law's shape error would be learned as s, fusion_settings.hpp); outside: holds. No
-//      bound; prior σ initial_scale_std. In steady cornering s and k explain one ay together: their sum
-//      is what the data sees, the prior splits it.
+//      tire law's shape error would be learned as s, fusion_settings.hpp), from the tire update only (the
+//      speed update holds it, step 3); outside: holds. No bound; prior σ initial_scale_std. In steady
+//      cornering s and k explain one ay together: their sum is what the data sees, the prior splits it.
 //   µ  peak friction: learns where ρ ≥ friction_utilisation (the brush law is nearly linear below it
 //      and µ invisible); outside: holds. Bounds [min_friction, max_friction] and µ̂ ≥ |a_m|/g always (the
 //      tires delivered the measured acceleration; Rajamani, "Vehicle Dynamics and Control", 2nd ed.,
