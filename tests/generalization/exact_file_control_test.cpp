@@ -4,9 +4,11 @@
 // the report must carry one row per such case.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -65,6 +67,34 @@ TEST(GeneralizationExactFileControl, TellsEachCaseTheSimulatorsFileAndChangesNot
   }
   EXPECT_EQ(rows, told_wrong);
   EXPECT_NE(report.find("tuning, exact-file control: of the 22 cases told a wrong file"), std::string::npos);
+  std::filesystem::remove_all(out);
+}
+
+// --no-sweep reports an earlier run's results: where one is missing (here the control's, the half's are
+// there) it says which file, exits 2 and writes no report.
+TEST(GeneralizationExactFileControl, NoSweepWithoutTheControlsResultsIsOneClearError) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() /
+      fmt::format("sideslip_exact_files_missing_{}", ::testing::UnitTest::GetInstance()->random_seed());
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out / "work/tuning");
+  {
+    std::ofstream results(out / "work/tuning/results.json");
+    results << "{}";
+  }
+  const std::string command =
+      fmt::format("python3 '{}' --out '{}' --halves tuning --no-sweep --no-invariants > '{}' 2> '{}'",
+                  (kRepositoryRoot / "scripts/generalization").string(), (out / "work").string(),
+                  (out / "stdout.txt").string(), (out / "stderr.txt").string());
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << command;
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string error = testing::file_bytes(out / "stderr.txt");
+  EXPECT_NE(error.find((out / "work/tuning_exact_files/results.json").string() + ": no such file"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(testing::file_bytes(out / "stdout.txt"), "");
+  EXPECT_FALSE(std::filesystem::exists(out / "work/report.md"));
   std::filesystem::remove_all(out);
 }
 
