@@ -11,8 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "support/file_bytes.hpp"
+#include "generalization_script.hpp"
 #include "support/address_sanitizer.hpp"
+#include "support/file_bytes.hpp"
 
 namespace sideslip {
 namespace {
@@ -22,17 +23,11 @@ TEST(GeneralizationAblation, TheCommittedTableIsTheOneTheSuiteWrites) {
   // nothing here that the estimator and sweep tests do not already exercise.
   if (testing::kUnderAsan) GTEST_SKIP() << "figures checked by the Release tree";
   const std::filesystem::path source = SIDESLIP_SOURCE_DIR;
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() /
-      fmt::format("sideslip_ablation_{}", ::testing::UnitTest::GetInstance()->random_seed());
-  std::filesystem::remove_all(out);
-  std::filesystem::create_directories(out);
+  const std::filesystem::path out = testing::fresh_temp_dir("ablation");
   const std::filesystem::path table = out / "generalization_ablation.md";
-  const std::string command =
-      fmt::format("python3 '{}' --exe '{}' --out '{}' --ablation '{}' > '{}' 2>&1",
-                  (source / "scripts/generalization").string(), SIDESLIP_EXE, (out / "work").string(),
-                  table.string(), (out / "log.txt").string());
-  ASSERT_EQ(std::system(command.c_str()), 0) << command << "\n" << testing::file_bytes(out / "log.txt");
+  const testing::GeneralizationRun run =
+      testing::run_generalization(out, "--ablation '" + table.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.command << "\n" << testing::file_bytes(out / "log.txt");
   EXPECT_TRUE(testing::file_bytes(table) == testing::file_bytes(source / "tests/golden/generalization_ablation.md"))
       << "tests/golden/generalization_ablation.md differs from a fresh `scripts/generalization --ablation`:\n"
       << testing::file_bytes(table) << "\nIf the change is intended, regenerate it and commit the diff.";

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "generalization_script.hpp"
 #include "sideslip/formats/json_reader.hpp"
 #include "support/address_sanitizer.hpp"
 #include "support/file_bytes.hpp"
@@ -26,16 +27,9 @@ const std::filesystem::path kRepositoryRoot = SIDESLIP_SOURCE_DIR;
 TEST(GeneralizationExactFileControl, TellsEachCaseTheSimulatorsFileAndChangesNothingElse) {
   // Two sweeps of 84 runs: the Release tree checks the script; the sanitizer tree adds nothing here.
   if (testing::kUnderAsan) GTEST_SKIP() << "checked by the Release tree";
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() /
-      fmt::format("sideslip_exact_files_{}", ::testing::UnitTest::GetInstance()->random_seed());
-  std::filesystem::remove_all(out);
-  std::filesystem::create_directories(out);
-  const std::string command =
-      fmt::format("python3 '{}' --exe '{}' --out '{}' --halves tuning --no-invariants > '{}' 2>&1",
-                  (kRepositoryRoot / "scripts/generalization").string(), SIDESLIP_EXE,
-                  (out / "work").string(), (out / "log.txt").string());
-  ASSERT_EQ(std::system(command.c_str()), 0) << command << "\n" << testing::file_bytes(out / "log.txt");
+  const std::filesystem::path out = testing::fresh_temp_dir("exact_files");
+  const testing::GeneralizationRun run = testing::run_generalization(out, "--halves tuning --no-invariants");
+  ASSERT_EQ(run.status, 0) << run.command << "\n" << testing::file_bytes(out / "log.txt");
 
   const nlohmann::json half =
       parse_json_file((kRepositoryRoot / "configs/generalization/tuning.json").string());
@@ -73,10 +67,7 @@ TEST(GeneralizationExactFileControl, TellsEachCaseTheSimulatorsFileAndChangesNot
 // --no-sweep reports an earlier run's results: where one is missing (here the control's, the half's are
 // there) it says which file, exits 2 and writes no report.
 TEST(GeneralizationExactFileControl, NoSweepWithoutTheControlsResultsIsOneClearError) {
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() /
-      fmt::format("sideslip_exact_files_missing_{}", ::testing::UnitTest::GetInstance()->random_seed());
-  std::filesystem::remove_all(out);
+  const std::filesystem::path out = testing::fresh_temp_dir("exact_files_missing");
   std::filesystem::create_directories(out / "work/tuning");
   {
     std::ofstream results(out / "work/tuning/results.json");
