@@ -101,10 +101,10 @@ struct FusionSettings {
   double scale_utilisation = 0.9;
   // The speed update leaves ŝ where the tire update put it (a consider state there, as a gated one). The
   // speed reaches s only through two integrations, s → vy' → vy → r·vy → vx, and the wheel speed's own
-  // unmodelled error is as large as what s would explain: its longitudinal slip, which at the turn-in of
-  // a step steer into the limit swings by 0.19 m/s from driving to coasting (the four-wheel mean 0.08 m/s
-  // above vx on the straight, 0.11 m/s below it 1.2 s later) and was learned as ŝ 0.0045 → 0.0097, which
-  // then bent vy' = (ay,m − b)/(1 + s) − r vx for the seconds of the slide. Chosen in round 7 on the tuning
+  // unmodelled error is as large as what s would explain: its longitudinal slip (driving on the straight,
+  // coasting in the slide) is not in h1, and through the turn-in of a step steer into the limit the speed
+  // innovation sat at −0.07 to −0.10 m/s and was learned as ŝ 0.0045 → 0.0097, which then bent
+  // vy' = (ay,m − b)/(1 + s) − r vx for the seconds of the slide. Chosen in round 7 on the tuning
   // half and the REVS calibration part (worst tuning ratio 2.03× either way, geometric mean 0.807 against
   // 0.812, the SUV's step steer 1.74× against 1.95×; REVS calibration 0.263 / 1.345° against 0.266 /
   // 1.385°); holding b there too gave 0.803 but 0.266 / 1.387°, and holding k or µ lost the circles
