@@ -98,6 +98,18 @@ Covariance propagate_covariance(const Covariance& f, const Covariance& p) {
   return out;
 }
 
+// The variance each slow state's random walk adds per second, σw² (0 for vx and vy, whose process noise
+// is Γ1 Q Γ1ᵀ).
+State random_walk_variance_per_s(const FusionSettings& f) {
+  State out = State::Zero();
+  out(fusion::kAyBias) = square(f.bias_random_walk_mps2_sqrt_s);
+  out(fusion::kAyScale) = square(f.scale_random_walk_sqrt_s);
+  out(fusion::kFriction) = square(f.friction_random_walk_sqrt_s);
+  out(fusion::kCorneringScale) = square(f.cornering_scale_random_walk_sqrt_s);
+  out(fusion::kRoadGravity) = square(f.road_gravity_random_walk_mps2_sqrt_s);
+  return out;
+}
+
 // The internal states of the record, in the order of fill_states (the one list; the trace names them).
 constexpr std::array<InternalState, 6> kFusionStates = {{
     {"cornering_scale", "k̂, the cornering-stiffness scale (1)"},
@@ -182,6 +194,7 @@ FusionEkf::FusionEkf(const VehicleParams& vehicle, const EstimatorSettings& sett
   nominal_input_noise_ = Eigen::Vector3d(square(fusion.yaw_rate_noise_rad_s), square(fusion.accel_noise_mps2),
                                          square(fusion.accel_noise_mps2));
   input_noise_ = nominal_input_noise_;
+  walk_variance_per_s_ = random_walk_variance_per_s(fusion_);
 }
 
 void FusionEkf::reset(const Measurement& first) {
@@ -207,7 +220,9 @@ void FusionEkf::reset(const Measurement& first) {
   initial_covariance_ = prior_covariance_;
   // Health bound: no variance may grow beyond 10⁴ × its prior (σ 100 × the prior's), vx and vy at least
   // to (10 m/s)²: beyond that the filter knows nothing and says so only through P.
-  max_variance_ = 1e4 * prior_covariance_.diagonal();
+  // A state started exactly known (prior σ 0) that may walk takes the walk's variance over 1 s as its
+  // scale: a bound of 0 would restart the filter at every step once the walk had moved it.
+  max_variance_ = 1e4 * prior_covariance_.diagonal().cwiseMax(walk_variance_per_s_);
   max_variance_(fusion::kVx) = std::max(max_variance_(fusion::kVx), 100.0);
   max_variance_(fusion::kVy) = std::max(max_variance_(fusion::kVy), 100.0);
   monitor_.clear();
@@ -391,16 +406,11 @@ void FusionEkf::predict(const State& x, const Covariance& p, const Measurement& 
   // The slow states' random walks, a held state's omitted: it holds, its variance neither shrinks
   // (no update) nor grows, so it does not learn at once whatever the next excitation brings.
   const double period = settings_.period_s;
-  const auto walk = [&](int i, double std_per_sqrt_s) {
+  for (int i = kMoving; i < fusion::kStateSize; ++i) {
     if (learns_(i) != 0.0 || !fusion_.excitation_gates) {
-      prior_covariance_(i, i) += square(std_per_sqrt_s) * period;
+      prior_covariance_(i, i) += walk_variance_per_s_(i) * period;
     }
-  };
-  walk(fusion::kAyBias, fusion_.bias_random_walk_mps2_sqrt_s);
-  walk(fusion::kAyScale, fusion_.scale_random_walk_sqrt_s);
-  walk(fusion::kFriction, fusion_.friction_random_walk_sqrt_s);
-  walk(fusion::kCorneringScale, fusion_.cornering_scale_random_walk_sqrt_s);
-  walk(fusion::kRoadGravity, fusion_.road_gravity_random_walk_mps2_sqrt_s);
+  }
   prior_covariance_ = 0.5 * (prior_covariance_ + prior_covariance_.transpose()).eval();
 }
 

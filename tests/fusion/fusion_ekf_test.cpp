@@ -182,6 +182,47 @@ TEST(FusionEkf, TruthIsAFixedPointWithAFourWheelSpeedWhenTheFilterIsToldSo) {
   EXPECT_THROW(FusionEkf(v, base_settings(), fs).describe_speed(SpeedSensor{1.5}), std::invalid_argument);
 }
 
+// A slow state started exactly known (prior σ 0, a legal setting) but allowed to walk: its variance is
+// the walk's alone, σw² t at most. The health bound of diag(P) (10⁴ × the prior) must not be 0 for it, or
+// the filter restarts at every step the walk has moved it (seen: initial_scale_std 0 gave a reset at every
+// cornering step and 3.5° mean error on a step steer). Consistent noisy slalom, the truth at the priors.
+TEST(FusionEkf, AStateStartedExactlyKnownMayWalkWithoutRestartingTheFilter) {
+  const VehicleParams v = test::big_suv();
+  struct Case {
+    const char* name;
+    int index;
+    double FusionSettings::*prior_std;
+    double FusionSettings::*walk;
+  };
+  const Case cases[] = {
+      {"b", fusion::kAyBias, &FusionSettings::initial_bias_std_mps2,
+       &FusionSettings::bias_random_walk_mps2_sqrt_s},
+      {"s", fusion::kAyScale, &FusionSettings::initial_scale_std, &FusionSettings::scale_random_walk_sqrt_s},
+      {"mu", fusion::kFriction, &FusionSettings::initial_friction_std,
+       &FusionSettings::friction_random_walk_sqrt_s},
+      {"g_y", fusion::kRoadGravity, &FusionSettings::initial_road_gravity_std_mps2,
+       &FusionSettings::road_gravity_random_walk_mps2_sqrt_s},
+  };
+  for (const Case& c : cases) {
+    FusionSettings fs;
+    fs.*(c.prior_std) = 0.0;
+    fs.*(c.walk) = 0.01;
+    test::GeneratorOptions o;
+    o.random_walks = false;
+    o.duration_s = 20.0;
+    o.initial << 20.0, 0.0, 0.0, 0.0, fs.initial_friction, 1.0, 0.0;
+    const std::vector<test::Sample> data = test::generate(v, fs, slalom(0.25, 4.0), o);
+    FusionEkf ekf(v, base_settings(), fs);
+    ekf.reset(test::first_measurement(20.0));
+    int resets = 0;
+    for (const auto& s : data) resets += ekf.step(s.measurement).gates.has(GateReason::kReset) ? 1 : 0;
+    const double variance = ekf.covariance()(c.index, c.index);
+    EXPECT_EQ(resets, 0) << c.name;
+    EXPECT_GT(variance, 0.0) << c.name << ": the walk did not act";
+    EXPECT_LE(variance, 0.01 * 0.01 * o.duration_s) << c.name;
+  }
+}
+
 // Noise-free consistent data, wrong initial vy, bias, scale, friction and stiffness scale (k = 0.8): the
 // error converges below 1e-6. µ and k are the slow pair (both act on the force near the limit; at 60 s
 // they are still 8e-5 and 3e-5 off), hence 150 s.

@@ -169,6 +169,7 @@ class FusionEkf final : public Estimator {
   DifferenceNoiseEstimator ay_noise_;                                   // σ̂ay² of ay,m
   fusion::Covariance initial_covariance_ = fusion::Covariance::Zero();  // P0, the reset's covariance
   fusion::State max_variance_ = fusion::State::Zero();                  // health bound of diag(P)
+  fusion::State walk_variance_per_s_ = fusion::State::Zero();           // σw² per second, each slow state
   Estimate last_{};
 };
 
