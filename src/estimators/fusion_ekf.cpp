@@ -346,7 +346,8 @@ FusionEkf::FusedMeasurement FusionEkf::update_tire(State& x, Covariance& p, cons
   x(fusion::kFriction) = std::clamp(x(fusion::kFriction), friction_floor, fusion_.max_friction);
   x(fusion::kCorneringScale) =
       std::clamp(x(fusion::kCorneringScale), fusion_.min_cornering_scale, fusion_.max_cornering_scale);
-  return {innovation, tire.innovation_variance, tire.valid, tire.valid, tire.gain};
+  return {innovation, tire.innovation_variance,      tire.valid, tire.valid,
+          tire.gain,  p_h / tire.innovation_variance};
 }
 
 // Numerical breakdown (not expected): restart from the measurement rather than emit NaN.
@@ -393,11 +394,12 @@ void FusionEkf::predict(const State& x, const Covariance& p, const Measurement& 
       g_moving * input_noise_.asDiagonal() * g_moving.transpose();
   if (tire.applied) {
     // n_ay is in both w_k and v_tire,k: C = E[Γ1 w v_tire] = Γ1(:, n_ay) σa². Conditioning x_{k+1} on
-    // ν2 with that cross-covariance adds C S2⁻¹ ν2 to the mean and −(F K2 Cᵀ + C K2ᵀ Fᵀ + C S2⁻¹ Cᵀ) to M.
+    // ν2 with that cross-covariance adds C S2⁻¹ ν2 to the mean and −(F G2 Cᵀ + C G2ᵀ Fᵀ + C S2⁻¹ Cᵀ) to M,
+    // G2 = P⁻ H2ᵀ / S2 the gain with no state held (a held state's error stays correlated with ν2).
     // C is nonzero in the vx, vy rows only (those of Γ1), so the three terms touch those rows/columns.
     const Eigen::Matrix<double, kMoving, 1> c =
         g_moving.col(fusion::kAyNoise) * input_noise_(fusion::kAyNoise);
-    const fusion::State fk = f * tire.gain;
+    const fusion::State fk = f * tire.full_gain;
     prior_state_.head<kMoving>() += c * (tire.innovation / tire.variance);
     prior_covariance_.leftCols<kMoving>() -= fk * c.transpose();
     prior_covariance_.topRows<kMoving>() -= c * fk.transpose();

@@ -31,16 +31,22 @@ test::Profile slalom(double amplitude_rad_s, double period_s) {
   return {[=](double t) { return amplitude_rad_s * std::sin(2.0 * units::kPi * t / period_s); }};
 }
 
-// GIVEN a fresh filter WHEN one sample arrives THEN the update and prediction equal the equations of
-// fusion_ekf.hpp evaluated by hand (two steps, so the prediction is checked too).
-TEST(FusionEkf, TwoStepsRecomputedByHand) {
+// Two steps of a fresh filter recomputed by hand from the equations of fusion_ekf.hpp (two, so the
+// prediction is checked too). `tire_learns`: the states the tire update moves at this measurement (1) or
+// holds (0, a gate); the speed update holds s always, and with the gates on at the first step every slow
+// state (nothing has excited them yet), at the second those the first tire update held. The prediction's
+// covariance is not the filter's formula but the covariance of the prediction error itself, the linear map
+//   e' = F (e − K ν) + Γ1 w − C S⁻¹ ν,  ν = H e + v,  E[n_ay v] = σa² (n_ay is in both w and v),
+// of z = [e, w, v], which holds for any gain K: with a held state K ≠ P Hᵀ / S, and the cross term is
+// F P Hᵀ S⁻¹ Cᵀ, not F K Cᵀ.
+void expect_two_steps_by_hand(const FusionSettings& fs, const Measurement& first,
+                              const fusion::State& tire_learns) {
   const VehicleParams v = test::big_suv();
-  FusionSettings fs;
-  fs.excitation_gates = false;  // the equations without the gates' masks (ExcitationGates* below)
   const EstimatorSettings es = base_settings();
   FusionEkf ekf(v, es, fs);
   ekf.reset(test::first_measurement(20.0));
   const fusion::FusionModel model(v);
+  constexpr int n = fusion::kStateSize;
 
   fusion::State x;
   x << 20.0, 0.0, 0.0, 0.0, 0.85, 1.0, 0.0;
@@ -50,20 +56,17 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
       std::pow(fs.initial_friction_std, 2), std::pow(fs.initial_cornering_scale_std, 2),
       std::pow(fs.initial_road_gravity_std_mps2, 2);
   const double t = es.period_s;
+  fusion::State speed_learns = fusion::State::Ones();
+  if (fs.excitation_gates) speed_learns << 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0;
 
-  Measurement m;
-  m.yaw_rate_rad_s = 0.1;
-  m.ax_mps2 = 0.2;
-  m.ay_mps2 = 2.1;
-  m.steer_rad = 0.02;
-  m.speed_mps = 20.05;
+  Measurement m = first;
   for (int k = 0; k < 2; ++k) {
     m.time_s = k * t;
     const Estimate e = ekf.step(m);
     // Speed update.
     const double r1 = fs.speed_noise_mps * fs.speed_noise_mps;
     const double s1 = p(0, 0) + r1;
-    fusion::State k1 = p.col(kVx) / s1;
+    fusion::State k1 = p.col(kVx).cwiseProduct(speed_learns) / s1;
     k1(kAyScale) = 0.0;  // speed_holds_scale: s is a consider state of the speed update (Schmidt)
     const double nu1 = m.speed_mps - x(kVx);
     x += k1 * nu1;
@@ -80,11 +83,13 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
     const double r2 = fs.tire_model_noise_mps2 * fs.tire_model_noise_mps2 +
                       std::pow(fs.saturation_noise_mps2 * lp.utilisation * lp.utilisation, 2);
     const double nu2 = m.ay_mps2 - lp.ay_mps2;
-    const double hph = (lp.jacobian * p * lp.jacobian.transpose())(0, 0);
-    const double s2 = hph + r2;
-    const fusion::State k2 = p * lp.jacobian.transpose() / s2;
+    const fusion::MeasurementRow h2 = lp.jacobian;
+    const double s2 = (h2 * p * h2.transpose())(0, 0) + r2;
+    const fusion::State k2 = (p * h2.transpose() / s2).cwiseProduct(tire_learns);
+    const fusion::Covariance p_prior = p;
     x += k2 * nu2;
-    p = p - k2 * (lp.jacobian * p);
+    const fusion::Covariance a2 = fusion::Covariance::Identity() - k2 * h2;
+    p = a2 * p * a2.transpose() + k2 * r2 * k2.transpose();
     // Projections: µ ≥ max(µ_min, |a_m|/g), k inside its range.
     const double floor =
         std::clamp(std::hypot(m.ax_mps2, m.ay_mps2) / 9.80665, fs.min_friction, fs.max_friction);
@@ -92,13 +97,12 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
     x(fusion::kCorneringScale) =
         std::clamp(x(fusion::kCorneringScale), fs.min_cornering_scale, fs.max_cornering_scale);
     EXPECT_FALSE(e.gates.reset()) << "step " << k;
-    for (int i = 0; i < fusion::kStateSize; ++i) {
+    for (int i = 0; i < n; ++i) {
       EXPECT_NEAR(ekf.state()(i), x(i), 1e-12) << "step " << k << " state " << i;
-      for (int j = 0; j < fusion::kStateSize; ++j)
-        EXPECT_NEAR(ekf.covariance()(i, j), p(i, j), 1e-12) << i << "," << j;
+      for (int j = 0; j < n; ++j) EXPECT_NEAR(ekf.covariance()(i, j), p(i, j), 1e-12) << i << "," << j;
     }
     EXPECT_NEAR(e.beta_rad, std::atan(x(kVy) / x(kVx)), 1e-15);
-    // Prediction: x̄ = f(x̂), M = F P Fᵀ + Γ1 Q Γ1ᵀ + random walks, written out.
+    // Prediction: x̄ = f(x̂) + C ν2 / S2, written out.
     const double r = m.yaw_rate_rad_s;
     fusion::State xn = x;
     xn(kVx) = x(kVx) + t * (m.ax_mps2 + r * x(kVy));
@@ -117,19 +121,62 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
     g(kVy, 2) = -t * gain;
     const Eigen::Vector3d q(std::pow(fs.yaw_rate_noise_rad_s, 2), std::pow(fs.accel_noise_mps2, 2),
                             std::pow(fs.accel_noise_mps2, 2));
-    p = f * p * f.transpose() + g * q.asDiagonal() * g.transpose();
-    // Correlated n_ay in process and pseudo-measurement: C = Γ1(:, n_ay) σa².
-    const fusion::State c = g.col(2) * q(2);
+    const fusion::State c = g.col(2) * q(2);  // C = Γ1(:, n_ay) σa²
     xn += c * nu2 / s2;
-    p -= f * k2 * c.transpose() + c * (f * k2).transpose() + c * c.transpose() / s2;
-    p(kAyBias, kAyBias) += std::pow(fs.bias_random_walk_mps2_sqrt_s, 2) * t;
-    p(kAyScale, kAyScale) += std::pow(fs.scale_random_walk_sqrt_s, 2) * t;
-    p(fusion::kFriction, fusion::kFriction) += std::pow(fs.friction_random_walk_sqrt_s, 2) * t;
-    p(fusion::kCorneringScale, fusion::kCorneringScale) +=
-        std::pow(fs.cornering_scale_random_walk_sqrt_s, 2) * t;
-    p(fusion::kRoadGravity, fusion::kRoadGravity) += std::pow(fs.road_gravity_random_walk_mps2_sqrt_s, 2) * t;
+    // M = Cov(A z), z = [e (the tire update's prior error), w, v], A = [F (I − K H) − C H / S, Γ1, −F K − C /
+    // S].
+    Eigen::Matrix<double, n, n + 4> a;
+    a.leftCols<n>() = f * (fusion::Covariance::Identity() - k2 * h2) - c * h2 / s2;
+    a.block<n, 3>(0, n) = g;
+    a.col(n + 3) = -f * k2 - c / s2;
+    Eigen::Matrix<double, n + 4, n + 4> cov_z = Eigen::Matrix<double, n + 4, n + 4>::Zero();
+    cov_z.topLeftCorner<n, n>() = p_prior;
+    cov_z.block<3, 3>(n, n) = q.asDiagonal();
+    cov_z(n + 3, n + 3) = r2;
+    cov_z(n + 2, n + 3) = cov_z(n + 3, n + 2) = q(2);  // E[n_ay v_tire] = σa²
+    p = a * cov_z * a.transpose();
+    const double walks[n] = {0.0,
+                             0.0,
+                             std::pow(fs.bias_random_walk_mps2_sqrt_s, 2),
+                             std::pow(fs.scale_random_walk_sqrt_s, 2),
+                             std::pow(fs.friction_random_walk_sqrt_s, 2),
+                             std::pow(fs.cornering_scale_random_walk_sqrt_s, 2),
+                             std::pow(fs.road_gravity_random_walk_mps2_sqrt_s, 2)};
+    for (int i = 0; i < n; ++i) {
+      if (tire_learns(i) != 0.0 || !fs.excitation_gates) p(i, i) += walks[i] * t;  // a held state: no walk
+    }
     x = xn;
+    if (fs.excitation_gates) speed_learns = tire_learns;
   }
+}
+
+TEST(FusionEkf, TwoStepsRecomputedByHand) {
+  FusionSettings fs;
+  fs.excitation_gates = false;  // the equations without the gates' masks (the test below)
+  Measurement m;
+  m.yaw_rate_rad_s = 0.1;
+  m.ax_mps2 = 0.2;
+  m.ay_mps2 = 2.1;
+  m.steer_rad = 0.02;
+  m.speed_mps = 20.05;
+  expect_two_steps_by_hand(fs, m, fusion::State::Ones());
+}
+
+// The same with the gates on, on a straight (|ay,m| and the model's force below cornering_accel_mps2,
+// ρ below friction_utilisation): the tire update moves vx, vy, b (and g_y, off) and holds s, µ and k.
+// With the held states' gain 0 the prediction's cross term needs P Hᵀ / S, not K (with K the filter's M
+// differs from the error's covariance; on a slalom with k's prior σ 0 its (vy, µ) 2×2 minor went negative,
+// which the health check takes for divergence: AStateStartedExactlyKnown… below).
+TEST(FusionEkf, TwoStepsWithHeldStatesRecomputedByHand) {
+  FusionSettings fs;
+  ASSERT_TRUE(fs.excitation_gates);
+  Measurement m;
+  m.yaw_rate_rad_s = 0.01;
+  m.ax_mps2 = 0.2;
+  m.ay_mps2 = 0.2;
+  m.steer_rad = 0.002;
+  m.speed_mps = 20.05;
+  expect_two_steps_by_hand(fs, m, (fusion::State() << 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0).finished());
 }
 
 // Noise-free data of the filter's own model, a 20 s slalom started at the state reset() starts from; the
@@ -200,6 +247,8 @@ TEST(FusionEkf, AStateStartedExactlyKnownMayWalkWithoutRestartingTheFilter) {
       {"s", fusion::kAyScale, &FusionSettings::initial_scale_std, &FusionSettings::scale_random_walk_sqrt_s},
       {"mu", fusion::kFriction, &FusionSettings::initial_friction_std,
        &FusionSettings::friction_random_walk_sqrt_s},
+      {"k", fusion::kCorneringScale, &FusionSettings::initial_cornering_scale_std,
+       &FusionSettings::cornering_scale_random_walk_sqrt_s},
       {"g_y", fusion::kRoadGravity, &FusionSettings::initial_road_gravity_std_mps2,
        &FusionSettings::road_gravity_random_walk_mps2_sqrt_s},
   };

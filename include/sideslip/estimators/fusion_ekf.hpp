@@ -41,10 +41,13 @@
 //      values, P = P0, the record says `reset` (counted as reset_steps).
 //   5. Emit β̂ = atan(v̂y / v̂x).
 //   6. x̄' = f(x̂, u) + C ν2 / S2;
-//      M' = F P Fᵀ + Γ1 Q Γ1ᵀ + diag(0, 0, σb² T, σs² T, σµ² T, σk² T, σg² T) − (F K2 Cᵀ + C K2ᵀ Fᵀ + C Cᵀ /
+//      M' = F P Fᵀ + Γ1 Q Γ1ᵀ + diag(0, 0, σb² T, σs² T, σµ² T, σk² T, σg² T) − (F G2 Cᵀ + C G2ᵀ Fᵀ + C Cᵀ /
 //      S2), symmetrised. C = Γ1(:, n_ay) σa²: the input noise n_ay is in both the process and v_tire
 //      (correlated process and measurement noise, D. Simon, "Optimal State Estimation", Wiley 2006, §7.1);
 //      ignoring it made the filter 10% conservative in vy and b (NEES 0.90 per state over 1000 runs).
+//      G2 = P⁻ H2ᵀ / S2 (P⁻ before the tire update) is K2 with no state held: the updated error keeps a
+//      held state's correlation with ν2, Cov(e⁺, ν2) = P⁻ H2ᵀ − K2 S2, so the cross term takes G2; with K2
+//      there M' was not the covariance of any error and could be indefinite (round 8).
 //
 // Adapted quantities: what excites each, what it does outside that, its bounds (fusion_settings.hpp).
 //   k  cornering-stiffness scale: learns while cornering, the model's tire force |∂h/∂k| and |ay,m| both
@@ -122,6 +125,7 @@ class FusionEkf final : public Estimator {
     bool valid = false;
     bool applied = false;
     fusion::State gain = fusion::State::Zero();
+    fusion::State full_gain = fusion::State::Zero();  // P Hᵀ / S: the gain had no state been held
   };
   // The steps of step(), numbered as in the header comment above.
   // Step 1b: Q and ay's excess variance this step from the measured sensor noise.
