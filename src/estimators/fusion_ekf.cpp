@@ -57,6 +57,7 @@ struct ScalarUpdate {
   bool valid = false;
   double innovation_variance = 0.0;
   State gain = State::Zero();
+  State full_gain = State::Zero();  // P Hᵀ / S, the gain had no state been held
 };
 // `learns`: 1 for a state this measurement updates, 0 for one it holds (a consider state, Schmidt's
 // filter: its gain is 0, the others' stay optimal, and its covariance with them follows from the Joseph
@@ -66,7 +67,8 @@ ScalarUpdate scalar_update(State& x, Covariance& p, const State& ph, double h_ph
   ScalarUpdate out;
   out.innovation_variance = h_ph + variance;  // S = H P Hᵀ + R
   if (!(out.innovation_variance > 0.0) || !std::isfinite(out.innovation_variance)) return out;
-  out.gain = ph.cwiseProduct(learns) / out.innovation_variance;  // K
+  out.full_gain = ph / out.innovation_variance;
+  out.gain = out.full_gain.cwiseProduct(learns);  // K
   x += out.gain * innovation;
   const State s_gain = out.innovation_variance * out.gain;  // S K
   for (int j = 0; j < fusion::kStateSize; ++j) {
@@ -346,8 +348,7 @@ FusionEkf::FusedMeasurement FusionEkf::update_tire(State& x, Covariance& p, cons
   x(fusion::kFriction) = std::clamp(x(fusion::kFriction), friction_floor, fusion_.max_friction);
   x(fusion::kCorneringScale) =
       std::clamp(x(fusion::kCorneringScale), fusion_.min_cornering_scale, fusion_.max_cornering_scale);
-  return {innovation, tire.innovation_variance,      tire.valid, tire.valid,
-          tire.gain,  p_h / tire.innovation_variance};
+  return {innovation, tire.innovation_variance, tire.valid, tire.valid, tire.gain, tire.full_gain};
 }
 
 // Numerical breakdown (not expected): restart from the measurement rather than emit NaN.
