@@ -150,16 +150,21 @@ void expect_two_steps_by_hand(const FusionSettings& fs, const Measurement& first
   }
 }
 
+Measurement sample(double yaw_rate_rad_s, double ax_mps2, double ay_mps2, double steer_rad,
+                   double speed_mps) {
+  Measurement m;
+  m.yaw_rate_rad_s = yaw_rate_rad_s;
+  m.ax_mps2 = ax_mps2;
+  m.ay_mps2 = ay_mps2;
+  m.steer_rad = steer_rad;
+  m.speed_mps = speed_mps;
+  return m;
+}
+
 TEST(FusionEkf, TwoStepsRecomputedByHand) {
   FusionSettings fs;
   fs.excitation_gates = false;  // the equations without the gates' masks (the test below)
-  Measurement m;
-  m.yaw_rate_rad_s = 0.1;
-  m.ax_mps2 = 0.2;
-  m.ay_mps2 = 2.1;
-  m.steer_rad = 0.02;
-  m.speed_mps = 20.05;
-  expect_two_steps_by_hand(fs, m, fusion::State::Ones());
+  expect_two_steps_by_hand(fs, sample(0.1, 0.2, 2.1, 0.02, 20.05), fusion::State::Ones());
 }
 
 // The same with the gates on, on a straight (|ay,m| and the model's force below cornering_accel_mps2,
@@ -170,13 +175,8 @@ TEST(FusionEkf, TwoStepsRecomputedByHand) {
 TEST(FusionEkf, TwoStepsWithHeldStatesRecomputedByHand) {
   FusionSettings fs;
   ASSERT_TRUE(fs.excitation_gates);
-  Measurement m;
-  m.yaw_rate_rad_s = 0.01;
-  m.ax_mps2 = 0.2;
-  m.ay_mps2 = 0.2;
-  m.steer_rad = 0.002;
-  m.speed_mps = 20.05;
-  expect_two_steps_by_hand(fs, m, (fusion::State() << 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0).finished());
+  expect_two_steps_by_hand(fs, sample(0.01, 0.2, 0.2, 0.002, 20.05),
+                           (fusion::State() << 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0).finished());
 }
 
 // Noise-free data of the filter's own model, a 20 s slalom started at the state reset() starts from; the
