@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "commands.hpp"
@@ -105,6 +106,20 @@ RunConfig effective_config(const RunOptions& o) {
   return config;
 }
 
+// The estimators, built from the run's settings. A setting the reader took alone but an estimator refuses
+// in combination (min_friction above initial_friction, a period too long for a pole) is named by its key;
+// the config file, where it is fixed, is named too.
+EstimatorSet build_estimators(const RunConfig& config, const VehicleParams& vehicle,
+                              const std::optional<std::string>& config_file) {
+  try {
+    return EstimatorSet(config, vehicle);
+  } catch (const InputError& e) {
+    const std::string_view what = e.what();
+    if (!config_file || !what.starts_with("key 'estimators.")) throw;
+    throw InputError(fmt::format("{}: {}", *config_file, what));
+  }
+}
+
 void run(const RunOptions& o) {
   const RunConfig config = effective_config(o);
   const nlohmann::json config_json = run_config_to_json(config);
@@ -134,7 +149,7 @@ void run(const RunOptions& o) {
       sensor_settings_findings(config.sensors), config.input.consistency, o.config.value_or("run config"));
 
   // Build the estimators first: an unknown id or bad setting is reported before any file is read.
-  EstimatorSet estimators(config, vehicle);
+  EstimatorSet estimators = build_estimators(config, vehicle, config_file);
   const TruthAtPeriod truth =
       read_truth(log_file_spec(file, config), config, vehicle,
                  window_source(config.window, o.from_s.has_value(), o.to_s.has_value()));

@@ -101,7 +101,8 @@ EstimatorSettings estimator_settings_from_json(JsonObjectReader& r, EstimatorSet
       if (f->has(key))
         f->fail(key,
                 "removed in 0.2.0 (the innovation-based inflation of R2 did not pay its way): delete it");
-    // Bounds per key here; the cross-checks (min ≤ µ0 ≤ max) are FusionEkf's.
+    // Bounds per key here; the cross-checks (min ≤ µ0 ≤ max) are FusionEkf's, after every layer of a
+    // sweep's patches (`run` adds the config file to their message).
     read_settings(*f, fusion_settings_table(), s.fusion);
     f->finish();
   }

@@ -219,6 +219,18 @@ TEST_F(RunCommand, BadInputConfigKeysVehicleAndFlags) {
                    "absent.csv: cannot open file");
 }
 
+// A setting the reader takes alone but an estimator refuses in combination with another: the error names
+// the config file beside the key, as the reader's own errors do.
+TEST_F(RunCommand, BadInputSettingsTheEstimatorRefusesInCombinationNameTheConfigFile) {
+  const std::string friction =
+      write("friction.json", R"({"estimators": {"ids": ["fusion"], "fusion": {"min_friction": 1.0}}})");
+  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kBigSuvFile + "' --config '" + friction + "'",
+                   friction + ": key 'estimators.fusion.initial_friction': must lie in");
+  const std::string period = write("period.json", R"({"estimators": {"period_s": 0.5, "ids": ["aoki"]}})");
+  expect_bad_input("run '" + kFile01 + "' --vehicle '" + kBigSuvFile + "' --config '" + period + "'",
+                   period + ": key 'estimators.period_s': T = 0.5 s is too long for Aoki's pole");
+}
+
 }  // namespace
 
 namespace {
