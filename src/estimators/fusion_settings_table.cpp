@@ -26,7 +26,8 @@ constexpr SettingField<F> kFusionSettings[] = {
     number_setting("input_noise_threshold", &F::input_noise_threshold, "", kAboveOne,
                    "κ, the variance ratio σ̂²/σ² beyond which the whole excess counts"),
     number_setting("tire_model_noise_mps2", &F::tire_model_noise_mps2, "m/s²", kPositive,
-                   "σ0: tire-model (pseudo-measurement of ay) error in the linear range"),
+                   "σ0: tire-model (pseudo-measurement of ay) error in the linear range, the "
+                   "accelerometer's noise included (≥ accel_noise_mps2)"),
     number_setting("saturation_noise_mps2", &F::saturation_noise_mps2, "m/s²", kNonNegative,
                    "σsat: extra σ at full tire utilisation ρ, R = σ0² + (σsat ρ²)²"),
     number_setting("initial_friction", &F::initial_friction, "", kPositive,

@@ -80,6 +80,8 @@ TEST(EstimatorKeyNames, EveryRejectedSettingIsNamedByItsConfigKey) {
        [](auto& s) { s.fusion.input_noise_threshold = 1.0; }},
       {"fusion", "estimators.fusion.tire_model_noise_mps2",
        [](auto& s) { s.fusion.tire_model_noise_mps2 = 0.0; }},
+      {"fusion", "estimators.fusion.tire_model_noise_mps2",
+       [](auto& s) { s.fusion.tire_model_noise_mps2 = 0.5 * s.fusion.accel_noise_mps2; }},
       {"fusion", "estimators.fusion.saturation_noise_mps2",
        [](auto& s) { s.fusion.saturation_noise_mps2 = -1.0; }},
       {"fusion", "estimators.fusion.initial_friction", [](auto& s) { s.fusion.initial_friction = 0.0; }},

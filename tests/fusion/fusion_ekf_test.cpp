@@ -272,6 +272,28 @@ TEST(FusionEkf, AStateStartedExactlyKnownMayWalkWithoutRestartingTheFilter) {
   }
 }
 
+// The tire pseudo-measurement's noise contains the accelerometer's (v_tire ⊇ n_ay): the joint covariance
+// of (n_ay, v_tire), [[σa², σa²], [σa², R2]], is one only for R2 ≥ σa², so σ0 < σa is refused. At the
+// boundary σ0 = σa (a noisy accelerometer told, the model error all sensor noise) the filter stays
+// consistent: no restart on the generator's data. Before the check σa 0.6 against σ0 0.3 left the (vy, b)
+// minor of P negative after the first step and restarted the filter at every second step.
+TEST(FusionEkf, TheTireModelsNoiseContainsTheAccelerometersNoise) {
+  const VehicleParams v = test::big_suv();
+  FusionSettings fs;
+  fs.accel_noise_mps2 = 0.6;
+  EXPECT_THROW(FusionEkf(v, base_settings(), fs), InputError);
+  fs.tire_model_noise_mps2 = fs.accel_noise_mps2;
+  test::GeneratorOptions o;
+  o.random_walks = false;
+  o.duration_s = 20.0;
+  const std::vector<test::Sample> data = test::generate(v, fs, slalom(0.25, 4.0), o);
+  FusionEkf ekf(v, base_settings(), fs);
+  ekf.reset(test::first_measurement(20.0));
+  int resets = 0;
+  for (const auto& s : data) resets += ekf.step(s.measurement).gates.has(GateReason::kReset) ? 1 : 0;
+  EXPECT_EQ(resets, 0);
+}
+
 // Noise-free consistent data, wrong initial vy, bias, scale, friction and stiffness scale (k = 0.8): the
 // error converges below 1e-6. µ and k are the slow pair (both act on the force near the limit; at 60 s
 // they are still 8e-5 and 3e-5 off), hence 150 s.

@@ -45,6 +45,7 @@
 //      S2), symmetrised. C = Γ1(:, n_ay) σa²: the input noise n_ay is in both the process and v_tire
 //      (correlated process and measurement noise, D. Simon, "Optimal State Estimation", Wiley 2006, §7.1);
 //      ignoring it made the filter 10% conservative in vy and b (NEES 0.90 per state over 1000 runs).
+//      (n_ay, v_tire) have a joint covariance only for R2 ≥ σa², hence σ0 ≥ σa, a checked relation.
 //      G2 = P⁻ H2ᵀ / S2 (P⁻ before the tire update) is K2 with no state held: the updated error keeps a
 //      held state's correlation with ν2, Cov(e⁺, ν2) = P⁻ H2ᵀ − K2 S2, so the cross term takes G2; with K2
 //      there M' was not the covariance of any error and could be indefinite (round 8).
