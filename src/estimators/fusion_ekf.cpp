@@ -41,7 +41,8 @@ const FusionSettings& checked(const FusionSettings& f) {
   }
   // The tire pseudo-measurement's noise contains the accelerometer's (v_tire ⊇ n_ay, the cross-covariance
   // C of step 6): the joint covariance [[σa², σa²], [σa², R2]] of (n_ay, v_tire) is one only for R2 ≥ σa².
-  // With σ0 < σa the predicted covariance goes indefinite (σa 0.6 against σ0 0.3: a restart at every step).
+  // With σ0 < σa the predicted covariance goes indefinite (σa 0.6 against σ0 0.3: a restart every other
+  // step).
   if (f.tire_model_noise_mps2 < f.accel_noise_mps2) {
     throw InputError(fmt::format(
         "key 'estimators.fusion.tire_model_noise_mps2': must be >= estimators.fusion.accel_noise_mps2 = {} "
