@@ -229,6 +229,21 @@ TEST(FusionEkf, TruthIsAFixedPointWithAFourWheelSpeedWhenTheFilterIsToldSo) {
   EXPECT_THROW(FusionEkf(v, base_settings(), fs).describe_speed(SpeedSensor{1.5}), std::invalid_argument);
 }
 
+// The restarts (reset gates) of `ekf` over 20 s of a noisy slalom of its own model, the truth at the
+// priors (the generator's defaults: vx 20 m/s, µ 0.85, k 1, b = s = g_y = 0), its slow states not walking.
+constexpr double kNoisySlalomDuration_s = 20.0;
+int restarts_on_a_noisy_slalom(FusionEkf& ekf, const VehicleParams& v, const FusionSettings& fs) {
+  test::GeneratorOptions o;
+  o.random_walks = false;
+  o.duration_s = kNoisySlalomDuration_s;
+  ekf.reset(test::first_measurement(o.vx0_mps));
+  int restarts = 0;
+  for (const auto& s : test::generate(v, fs, slalom(0.25, 4.0), o)) {
+    restarts += ekf.step(s.measurement).gates.has(GateReason::kReset) ? 1 : 0;
+  }
+  return restarts;
+}
+
 // A slow state started exactly known (prior σ 0, a legal setting) but allowed to walk: its variance is
 // the walk's alone, σw² t at most. The health bound of diag(P) (10⁴ × the prior) must not be 0 for it, or
 // the filter restarts at every step the walk has moved it (seen: initial_scale_std 0 gave a reset at every
@@ -256,19 +271,11 @@ TEST(FusionEkf, AStateStartedExactlyKnownMayWalkWithoutRestartingTheFilter) {
     FusionSettings fs;
     fs.*(c.prior_std) = 0.0;
     fs.*(c.walk) = 0.01;
-    test::GeneratorOptions o;
-    o.random_walks = false;
-    o.duration_s = 20.0;
-    o.initial << 20.0, 0.0, 0.0, 0.0, fs.initial_friction, 1.0, 0.0;
-    const std::vector<test::Sample> data = test::generate(v, fs, slalom(0.25, 4.0), o);
     FusionEkf ekf(v, base_settings(), fs);
-    ekf.reset(test::first_measurement(20.0));
-    int resets = 0;
-    for (const auto& s : data) resets += ekf.step(s.measurement).gates.has(GateReason::kReset) ? 1 : 0;
+    EXPECT_EQ(restarts_on_a_noisy_slalom(ekf, v, fs), 0) << c.name;
     const double variance = ekf.covariance()(c.index, c.index);
-    EXPECT_EQ(resets, 0) << c.name;
     EXPECT_GT(variance, 0.0) << c.name << ": the walk did not act";
-    EXPECT_LE(variance, 0.01 * 0.01 * o.duration_s) << c.name;
+    EXPECT_LE(variance, 0.01 * 0.01 * kNoisySlalomDuration_s) << c.name;
   }
 }
 
@@ -283,15 +290,8 @@ TEST(FusionEkf, TheTireModelsNoiseContainsTheAccelerometersNoise) {
   fs.accel_noise_mps2 = 0.6;
   EXPECT_THROW(FusionEkf(v, base_settings(), fs), InputError);
   fs.tire_model_noise_mps2 = fs.accel_noise_mps2;
-  test::GeneratorOptions o;
-  o.random_walks = false;
-  o.duration_s = 20.0;
-  const std::vector<test::Sample> data = test::generate(v, fs, slalom(0.25, 4.0), o);
   FusionEkf ekf(v, base_settings(), fs);
-  ekf.reset(test::first_measurement(20.0));
-  int resets = 0;
-  for (const auto& s : data) resets += ekf.step(s.measurement).gates.has(GateReason::kReset) ? 1 : 0;
-  EXPECT_EQ(resets, 0);
+  EXPECT_EQ(restarts_on_a_noisy_slalom(ekf, v, fs), 0);
 }
 
 // Noise-free consistent data, wrong initial vy, bias, scale, friction and stiffness scale (k = 0.8): the
